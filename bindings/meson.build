@@ -1,0 +1,13 @@
+# The Python module amb_core (pybind11): libcore for the harness, numpy in and out. Each module of
+# libcore binds itself in its own file; module.cpp calls them.
+py = import('python').find_installation(required: get_option('python'))
+pybind11_dep = dependency('pybind11', required: get_option('python'))
+if py.found() and pybind11_dep.found()
+  amb_core_module = py.extension_module('amb_core',
+    'module.cpp',
+    'aligned_memory.cpp',
+    'cloud.cpp',
+    dependencies: [libcore_dep, pybind11_dep, py.dependency()],
+    override_options: ['cpp_rtti=true'],
+    install: true)
+endif

@@ -1,0 +1,35 @@
+// module.cpp: the amb_core Python module. Kernels release the GIL while they run.
+#include <pybind11/pybind11.h>
+
+#include "amb/core.h"
+#include "status.hpp"
+
+namespace py = pybind11;
+
+namespace amb::py {
+void bind_cloud(::py::module_ &m);
+}
+
+PYBIND11_MODULE(amb_core, m) {
+    m.doc() = "libcore, the fixed-memory core of amb, for Python (numpy in and out)";
+    m.def("version", &amb_version_string, "libcore's version, major.minor.patch");
+    m.def("status_name", &amb_status_name, "the name of a libcore status code");
+    m.attr("ALIGNMENT") = AMB_ALIGNMENT;
+
+    // CoreError(RuntimeError) with .status, the name of the libcore status code.
+    ::py::object core_error = ::py::reinterpret_steal<::py::object>(
+        PyErr_NewException("amb_core.CoreError", PyExc_RuntimeError, nullptr));
+    m.attr("CoreError") = core_error;
+    ::py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const amb::py::CoreError &e) {
+            ::py::object type = ::py::module_::import("amb_core").attr("CoreError");
+            ::py::object error = type(e.what());
+            error.attr("status") = ::py::str(amb_status_name(e.status));
+            PyErr_SetObject(type.ptr(), error.ptr());
+        }
+    });
+
+    amb::py::bind_cloud(m);
+}

@@ -1,0 +1,20 @@
+"""The meson build in build/: configured once, brought up to date before every command that needs it."""
+import subprocess
+import sys
+
+from amb_harness.paths import BUILD, ROOT
+
+
+def run(command, **kwargs):
+    """Runs a command with its output on standard error; raises SystemExit with its code on failure."""
+    result = subprocess.run(command, stdout=sys.stderr, **kwargs)
+    if result.returncode != 0:
+        raise SystemExit(f"amb: '{' '.join(map(str, command))}' failed with exit code {result.returncode}")
+
+
+def ensure_built():
+    """Configures build/ when it is new and compiles what changed (a no-op when nothing did)."""
+    if not (BUILD / "build.ninja").exists():
+        print("amb: configuring the build in build/", file=sys.stderr)
+        run([sys.executable, "-m", "mesonbuild.mesonmain", "setup", str(BUILD), str(ROOT)])
+    run([sys.executable, "-m", "mesonbuild.mesonmain", "compile", "-C", str(BUILD)])

@@ -1,0 +1,1 @@
+"""Evals: accuracy against ground truth. Each module has DESCRIPTION and measure(options)."""

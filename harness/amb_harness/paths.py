@@ -1,0 +1,12 @@
+"""Where things are: the checkout, its build, the fixture cache and the shared real data."""
+import os
+from pathlib import Path
+
+ROOT = Path(os.environ.get("AMB_ROOT", Path(__file__).resolve().parents[2]))
+BUILD = ROOT / "build"
+FIXTURE_CACHE = BUILD / "fixtures"
+OUT = ROOT / "out"
+ROBOTS = ROOT / "robots"
+SCENARIOS = ROOT / "sim_fixtures"
+# Real public data beside the checkout (../shared/data); tests skip with a message where it is absent.
+SHARED_DATA = Path(os.environ.get("AMB_SHARED_DATA", ROOT.parent / "shared" / "data"))
