@@ -3,7 +3,8 @@ import os
 from pathlib import Path
 
 ROOT = Path(os.environ.get("AMB_ROOT", Path(__file__).resolve().parents[2]))
-BUILD = ROOT / "build"
+# AMB_BUILD_DIR selects another build folder (the default is build/).
+BUILD = Path(os.environ.get("AMB_BUILD_DIR", ROOT / "build"))
 FIXTURE_CACHE = BUILD / "fixtures"
 OUT = ROOT / "out"
 ROBOTS = ROOT / "robots"
