@@ -7,7 +7,10 @@ if py.found() and pybind11_dep.found()
     'module.cpp',
     'aligned_memory.cpp',
     'cloud.cpp',
-    dependencies: [libcore_dep, pybind11_dep, py.dependency()],
+    'kinematics.cpp',
+    'identify_kinematics.cpp',
+    'flow.cpp',
+    dependencies: [libcore_dep, host_behaviours_dep, pybind11_dep, py.dependency()],
     override_options: ['cpp_rtti=true'],
     install: true)
 endif

@@ -8,6 +8,9 @@ namespace py = pybind11;
 
 namespace amb::py {
 void bind_cloud(::py::module_ &m);
+void bind_kinematics(::py::module_ &m);
+void bind_identify_kinematics(::py::module_ &m);
+void bind_flow(::py::module_ &m);
 }
 
 PYBIND11_MODULE(amb_core, m) {
@@ -32,4 +35,7 @@ PYBIND11_MODULE(amb_core, m) {
     });
 
     amb::py::bind_cloud(m);
+    amb::py::bind_kinematics(m);
+    amb::py::bind_identify_kinematics(m);
+    amb::py::bind_flow(m);
 }

@@ -12,4 +12,41 @@ if gtest_dep.found()
     'cpp/libcore/test_depth_cloud.cpp',
     dependencies: [libcore_dep, gtest_dep, allocation_counter_dep])
   test('libcore', libcore_tests, protocol: 'gtest', timeout: 300)
+
+  # Sec. 4.2.3: depth clouds, projective ICP and surfel fusion, against synthetic scenes.
+  hand_model_tests = executable('libcore_hand_model_tests',
+    'cpp/libcore/cloud/synthetic_depth.cpp',
+    'cpp/libcore/cloud/test_cloud_filtering.cpp',
+    'cpp/libcore/cloud/test_cloud_normals.cpp',
+    'cpp/libcore/cloud/test_depth_smoothing.cpp',
+    'cpp/libcore/icp/test_icp_steps.cpp',
+    'cpp/libcore/icp/test_projective_icp.cpp',
+    include_directories: include_directories('cpp/libcore/cloud'),
+    dependencies: [libcore_dep, gtest_dep, allocation_counter_dep])
+  test('libcore_hand_model', hand_model_tests, protocol: 'gtest', timeout: 300)
+
+  # Sec. 4.2.4: screws, joint axes from sweeps, the zero-reference chain, DH and inverse kinematics.
+  kinematics_tests = executable('libcore_kinematics_tests',
+    'cpp/libcore/kinematics/test_axis_fit.cpp',
+    'cpp/libcore/kinematics/test_chain.cpp',
+    'cpp/libcore/kinematics/test_denavit_hartenberg.cpp',
+    'cpp/libcore/kinematics/test_inverse_kinematics.cpp',
+    'cpp/libcore/kinematics/test_screw.cpp',
+    include_directories: include_directories('cpp/libcore/kinematics'),
+    dependencies: [libcore_dep, gtest_dep, allocation_counter_dep])
+  test('libcore_kinematics', kinematics_tests, protocol: 'gtest', timeout: 300)
+
+  # Sec. 4.2.4.3: the kinematic model's files (firmware_host/models).
+  model_file_tests = executable('model_file_tests', 'cpp/models/test_model_files.cpp',
+    dependencies: [host_models_dep, gtest_dep])
+  test('model_files', model_file_tests, protocol: 'gtest', timeout: 120)
+
+  # Sec. 4.2.4: the IdentifyKinematics behaviour on a robot with known kinematics.
+  behaviour_tests = executable('identify_kinematics_tests', 'cpp/behaviours/test_identify_kinematics.cpp',
+    dependencies: [host_behaviours_dep, gtest_dep])
+  test('identify_kinematics', behaviour_tests, protocol: 'gtest', timeout: 300)
+
+  subdir('cpp/firmware_host')
+  subdir('cpp/firmware_host/openni2')
+  subdir('cpp/libcore/flow')
 endif

@@ -31,5 +31,9 @@
 /* One header per module; this one includes them all. */
 #include "amb/core.h"
 #include "amb/cloud.h"
+#include "amb/icp.h"
+#include "amb/surfel.h"
+#include "amb/kinematics.h"
+#include "amb/flow.h"
 
 #endif /* AMB_AMB_H */

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -77,8 +78,9 @@ TEST(DepthCloud, RefusesBadConfigsAndMemoryWithReasons) {
 
     amb_cloud_config good = kinect_config(100);
     const std::size_t bytes = amb_cloud_bytes_required(&good);
-    alignas(AMB_ALIGNMENT) static unsigned char memory[8192];
-    ASSERT_LE(bytes, sizeof memory);
+    ASSERT_GT(bytes, 0u);
+    std::vector<unsigned char> block(bytes + 2 * AMB_ALIGNMENT);
+    unsigned char *memory = block.data() + (AMB_ALIGNMENT - reinterpret_cast<std::uintptr_t>(block.data()) % AMB_ALIGNMENT);
     amb_cloud *cloud = reinterpret_cast<amb_cloud *>(1);
     EXPECT_EQ(amb_cloud_init(memory, bytes - 1, &good, &cloud), AMB_E_MEMORY_TOO_SMALL);
     EXPECT_EQ(cloud, nullptr);

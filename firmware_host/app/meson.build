@@ -1,0 +1,9 @@
+# amb-host, the onboard program. Commands of other areas arrive through host_app_sources/host_app_deps.
+amb_host = executable('amb-host',
+  'main.cpp',
+  'can_command.cpp',
+  'config_command.cpp',
+  host_app_sources,
+  cpp_args: ['-DAMB_HOST_VERSION="' + meson.project_version() + '"'],
+  dependencies: [firmware_host_dep, host_app_deps],
+  install: true)

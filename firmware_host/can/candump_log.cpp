@@ -1,0 +1,112 @@
+// candump_log.cpp: writing and parsing can-utils' candump log lines.
+#include "can/candump_log.hpp"
+
+#include <cinttypes>
+#include <cstdlib>
+#include <fstream>
+
+namespace amb::host::can {
+
+std::size_t format_candump_line(const CanFrame &frame, const char *interface, char *line, std::size_t line_bytes) {
+    if (line_bytes == 0) return 0;
+    const double t = frame.time_s < 0 ? 0 : frame.time_s;
+    const auto seconds = static_cast<long long>(t);
+    long long micros = static_cast<long long>((t - seconds) * 1e6 + 0.5);
+    long long whole = seconds;
+    if (micros >= 1000000) ++whole, micros -= 1000000;
+    int n = 0;
+    if (frame.error || frame.extended) {
+        const std::uint32_t shown = (frame.id & 0x1FFFFFFFu) | (frame.error ? id_word_error_flag : 0u);
+        n = std::snprintf(line, line_bytes, "(%lld.%06lld) %s %08" PRIX32 "#", whole, micros, interface, shown);
+    } else {
+        n = std::snprintf(line, line_bytes, "(%lld.%06lld) %s %03" PRIX32 "#", whole, micros, interface, frame.id);
+    }
+    std::size_t used = n < 0 ? 0 : std::min<std::size_t>(static_cast<std::size_t>(n), line_bytes - 1);
+    if (frame.rtr) {
+        if (used + 2 < line_bytes) line[used++] = 'R', line[used] = '\0';
+        return used;
+    }
+    static const char hex[] = "0123456789ABCDEF";
+    for (int i = 0; i < frame.len && used + 2 < line_bytes; ++i) {
+        line[used++] = hex[frame.data[i] >> 4];
+        line[used++] = hex[frame.data[i] & 0xF];
+    }
+    line[used] = '\0';
+    return used;
+}
+
+namespace {
+
+int hex_value(char c) {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+}
+
+Status bad(const std::string &line, const char *what) {
+    return Status::error(Status::Code::invalid_argument, std::string("not a candump log line (") + what + "): " + line);
+}
+
+}  // namespace
+
+Status parse_candump_line(const std::string &line, CanFrame &frame, std::string *interface) {
+    frame = CanFrame{};
+    if (line.size() < 4 || line[0] != '(') return bad(line, "no '(time)'");
+    const std::size_t close = line.find(')');
+    if (close == std::string::npos) return bad(line, "no ')'");
+    char *end = nullptr;
+    const std::string time_text = line.substr(1, close - 1);
+    frame.time_s = std::strtod(time_text.c_str(), &end);
+    if (end == time_text.c_str() || *end) return bad(line, "bad time");
+    const std::size_t name_start = line.find_first_not_of(' ', close + 1);
+    const std::size_t name_end = name_start == std::string::npos ? std::string::npos : line.find(' ', name_start);
+    if (name_end == std::string::npos) return bad(line, "no interface");
+    if (interface) *interface = line.substr(name_start, name_end - name_start);
+    const std::size_t frame_start = line.find_first_not_of(' ', name_end);
+    const std::size_t hash = line.find('#', frame_start == std::string::npos ? name_end : frame_start);
+    if (frame_start == std::string::npos || hash == std::string::npos) return bad(line, "no '#'");
+    const std::string id_text = line.substr(frame_start, hash - frame_start);
+    if (id_text.size() != 3 && id_text.size() != 8) return bad(line, "identifier of 3 or 8 hex digits expected");
+    std::uint32_t word = 0;
+    for (char c : id_text) {
+        const int v = hex_value(c);
+        if (v < 0) return bad(line, "identifier not hex");
+        word = word << 4 | static_cast<std::uint32_t>(v);
+    }
+    if (id_text.size() == 8 && !(word & id_word_error_flag)) word |= id_word_extended_flag;
+    std::string data = line.substr(hash + 1);
+    while (!data.empty() && (data.back() == '\r' || data.back() == ' ')) data.pop_back();
+    if (!data.empty() && (data[0] == 'R' || data[0] == 'r')) word |= id_word_rtr_flag, data.clear();
+    set_id_word(frame, word);
+    if (data.size() % 2 || data.size() > 16) return bad(line, "data of up to 8 whole bytes expected");
+    for (std::size_t i = 0; i < data.size(); i += 2) {
+        const int hi = hex_value(data[i]), lo = hex_value(data[i + 1]);
+        if (hi < 0 || lo < 0) return bad(line, "data not hex");
+        frame.data[frame.len++] = static_cast<std::uint8_t>(hi << 4 | lo);
+    }
+    return Status::ok();
+}
+
+void CandumpWriter::write(const CanFrame &frame) {
+    char line[96];
+    format_candump_line(frame, interface_.c_str(), line, sizeof line);
+    std::fputs(line, file_);
+    std::fputc('\n', file_);
+}
+
+Status read_candump_log(const std::string &path, std::vector<CanFrame> &frames) {
+    std::ifstream in(path);
+    if (!in) return Status::error(Status::Code::io_error, path + ": cannot be read");
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        if (line.empty() || line[0] == '#') continue;
+        CanFrame frame;
+        const Status status = parse_candump_line(line, frame);
+        if (!status) return Status::error(status.code(), path + ":" + std::to_string(number) + ": " + status.message());
+        frames.push_back(frame);
+    }
+    return Status::ok();
+}
+
+}  // namespace amb::host::can

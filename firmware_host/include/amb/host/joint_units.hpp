@@ -1,0 +1,34 @@
+// joint_units.hpp: a joint's angles and speeds in the units of its EPOS (encoder ticks, motor rpm).
+//
+// The encoder sits on the motor, before the gear: one joint revolution is gear_ratio motor revolutions
+// of encoder_counts_per_rev quadrature counts each. EPOS profile velocities are motor revolutions per
+// minute and profile accelerations motor rpm per second.
+#pragma once
+
+#include <cstdint>
+
+#include "amb/host/robot_config.hpp"
+
+namespace amb::host {
+
+class JointUnits {
+public:
+    explicit JointUnits(const JointConfig &joint);
+
+    double ticks_per_rad() const { return ticks_per_rad_; }
+
+    // ticks = angle / (2 pi) * counts_per_rev * gear_ratio, rounded to the nearest tick, saturated to
+    // the int32 range of the EPOS position objects (NaN gives 0; the safety layer refuses it first).
+    std::int32_t ticks_from_rad(double angle_rad) const;
+    double rad_from_ticks(std::int32_t ticks) const { return ticks / ticks_per_rad_; }
+
+    // rpm = speed / (2 pi) * 60 * gear_ratio, rounded to the nearest rpm, at least 1 for a positive speed.
+    std::uint32_t motor_rpm_from_rad_s(double speed_rad_s) const;
+    double rad_s_from_motor_rpm(std::uint32_t rpm) const { return rpm / rpm_per_rad_s_; }
+
+private:
+    double ticks_per_rad_;
+    double rpm_per_rad_s_;
+};
+
+}  // namespace amb::host

@@ -1,0 +1,60 @@
+// kinematic_model.cpp: checking a kinematic model and giving it to libcore.
+#include "kinematic_model.hpp"
+
+#include <cstdlib>
+#include <set>
+
+namespace amb::host {
+
+Status check_model(const KinematicModel &model) {
+    auto bad = [](const std::string &what) { return Status::error(Status::Code::invalid_argument, what); };
+    if (model.joints.empty()) return bad("the model has no joints");
+    std::set<std::string> names;
+    std::vector<bool> driven(model.joints.size(), false);
+    for (std::size_t i = 0; i < model.joints.size(); ++i) {
+        const ModelJoint &j = model.joints[i];
+        const std::string where = "joints[" + std::to_string(i) + "] (" + j.name + ")";
+        if (j.name.empty()) return bad("joints[" + std::to_string(i) + "]: the name is empty");
+        if (!names.insert(j.name).second) return bad(where + ": the name is used twice");
+        const int r = j.joint.robot_joint;
+        if (r < 0 || r >= static_cast<int>(model.joints.size()) || driven[r])
+            return bad(where + ".robot_joint: " + std::to_string(r) + " does not number the joints 0.." +
+                       std::to_string(model.joints.size() - 1) + " once each");
+        driven[r] = true;
+        if (!(j.limits.lower_rad <= j.limits.upper_rad))
+            return bad(where + ".limits: [" + std::to_string(j.limits.lower_rad) + ", " +
+                       std::to_string(j.limits.upper_rad) + "] is empty");
+        if (!(j.max_speed >= 0.0)) return bad(where + ".max_speed: must be >= 0");
+    }
+    std::unique_ptr<ModelChain> chain;
+    return ModelChain::make(model, chain);
+}
+
+void ModelChain::FreeAligned::operator()(void *p) const { std::free(p); }
+
+Status ModelChain::make(const KinematicModel &model, std::unique_ptr<ModelChain> &out) {
+    const amb_chain_config config{static_cast<std::int32_t>(model.joints.size())};
+    const std::size_t bytes = amb_chain_bytes_required(&config);
+    if (bytes == 0) return Status::error(Status::Code::invalid_argument, "the model has no joints");
+    std::unique_ptr<ModelChain> made(new ModelChain());
+    made->memory_.reset(std::aligned_alloc(AMB_ALIGNMENT, (bytes + AMB_ALIGNMENT - 1) / AMB_ALIGNMENT * AMB_ALIGNMENT));
+    if (amb_chain_init(made->memory_.get(), bytes, &config, &made->chain_) != AMB_OK)
+        return Status::error(Status::Code::fault, "amb_chain_init refused its own configuration");
+    std::vector<amb_joint> joints;
+    for (const ModelJoint &j : model.joints) joints.push_back(j.joint);
+    if (amb_chain_set(made->chain_, joints.data(), static_cast<std::int32_t>(joints.size()),
+                      model.T_cam_hand_reference.data()) != AMB_OK)
+        return Status::error(Status::Code::invalid_argument, amb_chain_last_error(made->chain_));
+    out = std::move(made);
+    return Status::ok();
+}
+
+std::vector<double> reference_readings(const KinematicModel &model) {
+    std::vector<double> q(model.joints.size(), 0.0);
+    for (const ModelJoint &j : model.joints)
+        if (j.joint.robot_joint >= 0 && j.joint.robot_joint < static_cast<int>(q.size()))
+            q[j.joint.robot_joint] = j.joint.reference_position;
+    return q;
+}
+
+}  // namespace amb::host

@@ -1,0 +1,16 @@
+# The kinematic model's files (Sec. 4.2.4.3): JSON, DH table, URDF; and amb-host's `model` command.
+nlohmann_json_dep = dependency('nlohmann_json')
+
+host_models_lib = static_library('ambhost_models',
+  'atomic_file.cpp',
+  'dh_table.cpp',
+  'kinematic_model.cpp',
+  'model_json.cpp',
+  'urdf.cpp',
+  dependencies: [firmware_host_dep, nlohmann_json_dep])
+
+host_models_dep = declare_dependency(link_with: host_models_lib,
+  include_directories: include_directories('.'), dependencies: [firmware_host_dep])
+
+host_app_sources += files('model_command.cpp')
+host_app_deps += host_models_dep

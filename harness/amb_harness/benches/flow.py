@@ -1,0 +1,119 @@
+"""amb bench flow: block-matching flow (Sec. 4.2.1) per kernel against OpenCV's DIS optical flow.
+
+The frames are a real optical-flow pair (OpenCV's rubberwhale1/2 from Debian's opencv-doc, resized to
+640x480 and made grey) pushed alternately, so every push computes the flow of a real motion; without the
+download, seeded noise and its shift by (3, -2) pixels stand in (noted in the metrics). Every kernel and
+DIS (ULTRAFAST preset, one thread) run in turn within each repetition, so that a busy machine slows all
+of them alike; each figure is the median over the repetitions after a warm-up. Allocations per frame are
+counted by a C++ program that replaces malloc (tests/support/allocation_counter.cpp) over the same frames.
+"""
+import importlib
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from amb_harness.opencv_samples import SampleUnavailable, sample_paths
+from amb_harness.paths import BUILD
+
+DESCRIPTION = "block-matching flow ms/frame per kernel (640x480, R = 8) against OpenCV DIS ULTRAFAST"
+
+OPENCV_REQUIREMENT = "opencv-python-headless==4.14.0.94"
+WIDTH, HEIGHT, RADIUS = 640, 480, 8
+KERNELS = ("scalar", "sse2", "avx2")
+REPETITIONS = 7
+PUSHES_PER_REPETITION = 20
+ALLOCATION_COUNTER = BUILD / "tests" / "cpp" / "libcore" / "flow" / "libcore_flow_allocations"
+
+
+def ensure_opencv():
+    """cv2, installed into the running environment (pinned) the first time a bench needs it."""
+    try:
+        return importlib.import_module("cv2")
+    except ImportError:
+        print(f"amb bench flow: installing the peer {OPENCV_REQUIREMENT}", file=sys.stderr)
+        subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", OPENCV_REQUIREMENT], check=True,
+                       stdout=sys.stderr)
+        importlib.invalidate_caches()
+        return importlib.import_module("cv2")
+
+
+def bench_frames(amb_core):
+    """Two grey 640x480 frames and where they came from."""
+    from PIL import Image
+    try:
+        paths = sample_paths("rubberwhale1.png", "rubberwhale2.png")
+    except SampleUnavailable as why:
+        print(f"amb bench flow: {why}; using seeded noise frames", file=sys.stderr)
+        first = np.random.default_rng(0).integers(0, 256, (HEIGHT, WIDTH), dtype=np.uint8)
+        return [first, np.roll(first, (-2, 3), axis=(0, 1))], "seeded noise shifted by (3, -2) px"
+    frames = [amb_core.grey_from_rgb(np.asarray(Image.open(p).convert("RGB").resize((WIDTH, HEIGHT), Image.BILINEAR)))
+              for p in paths]
+    return frames, "opencv-doc rubberwhale1/2 resized to 640x480"
+
+
+def time_block_flow(flow, frames):
+    start = time.perf_counter()
+    for i in range(PUSHES_PER_REPETITION):
+        flow.push(frames[i % 2])
+    return (time.perf_counter() - start) / PUSHES_PER_REPETITION * 1e3
+
+
+def time_dis(dis, frames):
+    start = time.perf_counter()
+    for i in range(PUSHES_PER_REPETITION):
+        dis.calc(frames[i % 2], frames[(i + 1) % 2], None)
+    return (time.perf_counter() - start) / PUSHES_PER_REPETITION * 1e3
+
+
+def allocations_per_frame(frames, kernel):
+    """Allocations per push counted in C++, or None when the counting program was not built."""
+    if not ALLOCATION_COUNTER.exists():
+        print(f"amb bench flow: {ALLOCATION_COUNTER} is not built (GoogleTest missing?)", file=sys.stderr)
+        return None
+    with tempfile.TemporaryDirectory() as scratch:
+        raw = Path(scratch) / "frames.raw"
+        raw.write_bytes(b"".join(frames[i % 2].tobytes() for i in range(PUSHES_PER_REPETITION)))
+        out = subprocess.run([str(ALLOCATION_COUNTER), str(raw), str(WIDTH), str(HEIGHT), str(RADIUS), kernel, "none"],
+                             check=True, capture_output=True, text=True).stdout
+    counted = json.loads(out)
+    return counted["allocations"] / counted["frames"]
+
+
+def measure(options):
+    import amb_core
+    cv2 = ensure_opencv()
+    cv2.setNumThreads(1)
+    frames, source = bench_frames(amb_core)
+    kernels = [k for k in KERNELS if amb_core.flow_kernel_available(k)]
+    flows = {k: amb_core.BlockFlow(WIDTH, HEIGHT, RADIUS, kernel=k) for k in kernels}
+    refined = amb_core.BlockFlow(WIDTH, HEIGHT, RADIUS, kernel="auto", subpixel="equiangular")
+    dis = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST)
+
+    runs = {name: [] for name in [*kernels, "refined", "dis"]}
+    for repetition in range(REPETITIONS + 1):  # the first is the warm-up
+        times = {k: time_block_flow(flows[k], frames) for k in kernels}
+        times["refined"] = time_block_flow(refined, frames)
+        times["dis"] = time_dis(dis, frames)
+        if repetition:
+            for name, value in times.items():
+                runs[name].append(value)
+    median = {name: float(np.median(values)) for name, values in runs.items()}
+    fastest = "avx2" if "avx2" in kernels else kernels[-1]
+    metrics = {
+        "ms_per_frame": {k: (median[k] if k in kernels else None) for k in KERNELS},
+        "ms_per_frame_subpixel": median["refined"],
+        "dis_ultrafast_ms": median["dis"],
+        f"dis_ultrafast_over_{fastest}": median["dis"] / median[fastest],
+        "allocations_per_frame": allocations_per_frame(frames, "auto"),
+        "frame_size": f"{WIDTH}x{HEIGHT}",
+        "radius_px": RADIUS,
+        "repetitions": REPETITIONS,
+        "frames": source,
+    }
+    peers = {"opencv_dis_ultrafast": {"ms_per_frame": median["dis"], "version": cv2.__version__, "threads": 1}}
+    return {"metrics": metrics, "peers": peers}

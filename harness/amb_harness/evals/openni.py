@@ -1,0 +1,150 @@
+"""amb eval openni: the Kinect path through OpenNI2, checked against the fixture it serves.
+
+The wave fixture (sim_fixtures/wave.toml) is served by the project's OpenNI2 driver and read through
+OpenNI2Camera; `amb-host record` writes it into an .oni with openni::Recorder, which OpenNI2's own file
+driver plays back through OpenNI2Camera again. Every frame is compared with the fixture's PNGs (CRC-32 of
+the pixels, decoded here with Pillow):
+
+- roundtrip_exact: the replayed .oni gives every fixture frame, depth and colour bit for bit, in order, at
+  the fixture's times (shifted to start at 0, as the recorder stores them) with no frame dropped;
+- fixture_exact: the same for the fixture read straight from the driver;
+- frames: frames replayed; dropped: frames lost reading the fixture at the camera's own pace (30 Hz);
+- per_frame_overhead_ms: OpenNI2Camera's copy and checks per frame, after OpenNI2 hands the frames over;
+- allocations_per_frame: heap allocations per frame that OpenNI2Camera adds to those of OpenNI2 itself
+  (peer "openni2": the same frames read through OpenNI2 alone), rounded to a whole number;
+- intrinsics_error_px: the largest difference between the fixture's intrinsics and those OpenNI2Camera
+  derives from the fields of view the driver reports.
+
+The helpers below run the probe and the recorder inside with_fixture_driver.sh (a private mount
+namespace, see firmware_host/openni2/README.md); the tests of tests/python/openni2 use them too.
+"""
+import json
+import subprocess
+import tempfile
+import zlib
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+from amb_harness.paths import BUILD, ROOT, SCENARIOS
+
+DESCRIPTION = "Kinect through OpenNI2: fixture driver and .oni record/replay against the fixture"
+TIMEOUT_S = 600
+
+
+@dataclass(frozen=True)
+class OpenNI2Tools:
+    driver: Path
+    probe: Path
+    host: Path
+    runner: Path
+
+
+def find_tools(build=BUILD):
+    """The built driver, probe and amb-host, or None when the build has no OpenNI2 (or no tests)."""
+    tools = OpenNI2Tools(driver=build / "firmware_host/openni2/libamb_fixture.so.0",
+                         probe=build / "tests/cpp/firmware_host/openni2/openni2_probe",
+                         host=build / "firmware_host/app/amb-host",
+                         runner=ROOT / "firmware_host/openni2/with_fixture_driver.sh")
+    return tools if all(p.exists() for p in (tools.driver, tools.probe, tools.host)) else None
+
+
+def run_with_driver(tools, args):
+    return subprocess.run([str(tools.runner), str(tools.driver), *map(str, args)], capture_output=True, text=True,
+                          timeout=TIMEOUT_S)
+
+
+def fixture_uri(folder):
+    return f"amb-fixture:{Path(folder).resolve()}"
+
+
+def probe(tools, uri, speed=-1.0, dump=None, bare=False, frames=None):
+    """Reads uri through OpenNI2Camera (or OpenNI2 alone with bare) and returns the probe's JSON report."""
+    args = [tools.probe, uri, "--speed", speed]
+    if dump is not None:
+        args += ["--dump", dump]
+    if bare:
+        args.append("--bare")
+    if frames is not None:
+        args += ["--frames", frames]
+    result = run_with_driver(tools, args)
+    if result.returncode != 0:
+        raise RuntimeError(f"openni2_probe {uri} failed ({result.returncode}): {result.stderr.strip()}")
+    return json.loads(result.stdout)
+
+
+def record(tools, uri, out, *extra):
+    """amb-host record uri out; returns the finished process (its output says what happened)."""
+    return run_with_driver(tools, [tools.host, "record", uri, out, *extra])
+
+
+def fixture_frames(folder):
+    """(depth_mm, rgb) of every frame of a fixture folder, decoded with Pillow."""
+    paths = sorted(Path(folder, "frames").glob("*.depth.png"))
+    for depth_path in paths:
+        rgb_path = depth_path.with_name(depth_path.name.replace(".depth.png", ".rgb.png"))
+        yield np.asarray(Image.open(depth_path), dtype=np.uint16), np.asarray(Image.open(rgb_path).convert("RGB"))
+
+
+def fixture_times(folder):
+    rows = Path(folder, "frames.csv").read_text().split("\n")[1:]
+    return [float(row.split(",")[1]) for row in rows if row]
+
+
+def crc_of(depth_mm, rgb):
+    return zlib.crc32(np.ascontiguousarray(depth_mm, "<u2").tobytes()), zlib.crc32(np.ascontiguousarray(rgb).tobytes())
+
+
+def matches_fixture(report, truth_crcs, truth_times):
+    """Whether a probe report holds exactly the fixture's frames, in order, at its times (shifted to 0)."""
+    frames = report["frames"]
+    if len(frames) != len(truth_crcs) or report["dropped"] != 0:
+        return False
+    start = truth_times[0]
+    return all((f["depth_crc"], f["rgb_crc"]) == crc and abs(f["time_s"] - (t - start)) <= 1e-6
+               and f["index"] == i + 1
+               for i, (f, crc, t) in enumerate(zip(frames, truth_crcs, truth_times)))
+
+
+def measure(options):
+    from amb_harness.fixtures.generate import ensure_fixture
+    from amb_harness.fixtures.scenario import load_scenario
+
+    tools = find_tools()
+    if tools is None:
+        raise SystemExit("amb eval openni: the build has no OpenNI2 driver or probe (libopenni2-dev and "
+                         "GoogleTest are needed)")
+    folder = ensure_fixture(load_scenario(SCENARIOS / "wave.toml"))
+    meta = json.loads((folder / "meta.json").read_text())
+    truth = [crc_of(d, c) for d, c in fixture_frames(folder)]
+    times = fixture_times(folder)
+    uri = fixture_uri(folder)
+
+    direct = probe(tools, uri)
+    bare = probe(tools, uri, bare=True)
+    paced = probe(tools, uri, speed=1.0)
+    with tempfile.TemporaryDirectory() as scratch:
+        oni = Path(scratch) / "wave.oni"
+        recorded = record(tools, uri, oni)
+        if recorded.returncode != 0:
+            raise RuntimeError(f"amb-host record failed: {recorded.stderr.strip()}")
+        replay = probe(tools, str(oni))
+
+    k = direct["intrinsics"]
+    camera = meta["camera"]
+    counted = max(direct["counted_frames"], 1)
+    return {
+        "metrics": {
+            "roundtrip_exact": matches_fixture(replay, truth, times),
+            "fixture_exact": matches_fixture(direct, truth, times),
+            "frames": len(replay["frames"]),
+            "fixture_frames": len(truth),
+            "dropped": paced["dropped"],
+            "per_frame_overhead_ms": direct["copy_ms_per_frame"],
+            "allocations_per_frame": int(round((direct["allocations"] - bare["allocations"]) / counted)),
+            "intrinsics_error_px": max(abs(k[key] - camera[key]) for key in ("fx", "fy", "cx", "cy")),
+        },
+        "peers": {"openni2": {"allocations_per_frame": bare["allocations"] / max(bare["counted_frames"], 1)}},
+    }

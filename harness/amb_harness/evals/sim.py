@@ -1,0 +1,91 @@
+"""amb eval sim: the simulated world against its own ground truth and models.
+
+- the Kinect's depth noise on a flat wall at 0.6, 1.0 and 2.0 m against sigma_z(z) of Nguyen et al.;
+- the hand mask: the ground-truth hand mesh, posed by T_cam_hand and projected with the intrinsics by an
+  independent rasteriser, against the rendered segmentation, over the 180 degree wrist turn of Sec. 4.2.3
+  with distractors in view;
+- determinism: the same seed gives the same frames bit for bit, another seed other noise;
+- the joints over that episode: encoders off by exactly the hidden offset, speeds within their limits.
+"""
+import numpy as np
+
+from amb_harness.robot_description import load_robot_description
+from amb_harness.sim import SceneOptions, SimWorld
+from amb_harness.sim.flat_wall import flat_wall_world, wall_depths_m
+from amb_harness.sim.kinect import axial_sigma_m
+from amb_harness.sim.rasterise import intersection_over_union, predicted_hand_mask
+
+DESCRIPTION = "simulated Kinect noise, hand-mask truth, determinism and joints against their models"
+NOISE_DISTANCES_M = (0.6, 1.0, 2.0)
+NOISE_FRAMES = 3
+WRIST_TURN_FRAMES = 36          # one every 5 degrees of the 180 degree turn
+WRIST_TURN_SPEED_RAD_S = np.pi / 6
+DETERMINISM_FRAMES = 5
+SCENE = SceneOptions(distractors=("periodic", "pendulum", "random_box"), flicker=True)
+
+
+def measure(options):
+    description = load_robot_description(options.robot)
+    metrics = {}
+    errors = []
+    for distance in NOISE_DISTANCES_M:
+        with flat_wall_world(description, distance, seed=options.seed) as world:
+            measured, true = wall_depths_m(world, NOISE_FRAMES)
+        valid = measured > 0
+        sigma = float(np.std(measured[valid] - true[valid]))
+        errors.append(abs(sigma / axial_sigma_m(distance) - 1))
+        metrics[f"noise_sigma_mm_at_{distance:g}m"] = 1000 * sigma
+        metrics[f"noise_sigma_model_mm_at_{distance:g}m"] = 1000 * axial_sigma_m(distance)
+        metrics[f"valid_fraction_at_{distance:g}m"] = float(valid.mean())
+    metrics["noise_sigma_rel_err_max"] = max(errors)
+    metrics.update(_wrist_turn(description, options.seed))
+    metrics["deterministic"] = _deterministic(description, options.seed)
+    return {"metrics": metrics, "peers": {}}
+
+
+def _wrist_turn(description, seed):
+    """Turns the wrist from -90 to +90 degrees; the hand-mask IoU and the joints, frame by frame."""
+    pronation = description.joint_names.index("wrist_pronation")
+    max_speeds = np.array([joint.max_speed_rad_s for joint in description.joints])
+    ious, offset_errors, speed_ratios = [], [], []
+    with SimWorld(description, seed=seed, scene=SCENE) as world:
+        robot = world.robot_truth()
+        targets = world.measured_positions()
+        targets[pronation] = -np.pi / 2
+        world.command(targets)
+        while not world.is_settled():
+            world.advance(0.1)
+        targets[pronation] = np.pi / 2
+        speeds = max_speeds.copy()
+        speeds[pronation] = WRIST_TURN_SPEED_RAD_S
+        world.command(targets, speeds)
+        dt = (np.pi / WRIST_TURN_SPEED_RAD_S) / WRIST_TURN_FRAMES
+        previous = world.true_positions()
+        for _ in range(WRIST_TURN_FRAMES):
+            world.advance(dt)
+            world.capture()
+            truth = world.frame_truth()
+            ious.append(intersection_over_union(predicted_hand_mask(truth, robot, description.camera), truth.hand_mask))
+            offset_errors.append(np.abs(truth.joints_true - truth.joints_measured - robot["homing_offsets"]).max())
+            speed_ratios.append((np.abs(truth.joints_true - previous) / dt / max_speeds).max())
+            previous = truth.joints_true
+    return {"mask_iou_min": min(ious), "mask_iou_mean": float(np.mean(ious)),
+            "encoder_offset_error_max_rad": float(max(offset_errors)),
+            "joint_speed_fraction_of_limit_max": float(max(speed_ratios))}
+
+
+def _deterministic(description, seed):
+    """Two worlds of one seed give identical frames; a world of another seed gives other ones."""
+    runs = []
+    for run_seed in (seed, seed, seed + 1):
+        with SimWorld(description, seed=run_seed, scene=SCENE) as world:
+            world.command(world.measured_positions() + 0.05)
+            frames = []
+            for _ in range(DETERMINISM_FRAMES):
+                world.advance(1 / 30)
+                frames.append(world.capture())
+            runs.append(frames)
+    same = all(np.array_equal(a.depth_mm, b.depth_mm) and np.array_equal(a.rgb, b.rgb)
+               for a, b in zip(runs[0], runs[1]))
+    other = all(not np.array_equal(a.depth_mm, c.depth_mm) for a, c in zip(runs[0], runs[2]))
+    return bool(same and other)

@@ -1,0 +1,1 @@
+"""The arm's kinematic model on the harness side: reading the model files the onboard code writes."""

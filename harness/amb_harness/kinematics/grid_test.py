@@ -1,0 +1,70 @@
+"""Sec. 4.3.4 and Fig. 4.12: the model predicts where the hand is for joint readings it chose by inverse
+kinematics to reach a 3D grid of camera-space targets; the robot moves there and the truth is compared with
+the prediction (Fig. 4.14: per-axis errors in translation and rotation)."""
+import numpy as np
+
+import amb_core
+from amb_harness.kinematics.sim_identification import FRAME_S, settle
+
+IK_OPTIONS = amb_core.IkOptions(damping=0.02, rotation_weight_m=0.1, position_tolerance_m=1e-4,
+                                rotation_tolerance_rad=1e-3, max_step=0.1, max_iterations=300)
+RESTARTS = 8
+
+
+def grid_targets(T_cam_hand_reference, spacing_m, steps):
+    """Targets on a steps^3 grid centred on the reference hand position, with the reference orientation."""
+    offsets = (np.arange(steps) - (steps - 1) / 2) * spacing_m
+    targets = []
+    for dx in offsets:
+        for dy in offsets:
+            for dz in offsets:
+                target = T_cam_hand_reference.copy()
+                target[:3, 3] += [dx, dy, dz]
+                targets.append(target)
+    return targets
+
+
+def solve(chain, target, lower, upper, start, rng):
+    """IK from the start readings, then from random readings within the limits."""
+    for attempt in range(RESTARTS):
+        initial = start if attempt == 0 else rng.uniform(lower, upper)
+        readings, converged, _ = chain.inverse(target, lower, upper, initial, IK_OPTIONS)
+        if converged:
+            return readings
+    return None
+
+
+def rotation_vector(R):
+    """Rotation angles about x, y, z (small-angle reading of the rotation's axis times angle)."""
+    angle = np.arccos(np.clip((np.trace(R) - 1) / 2, -1, 1))
+    if angle < 1e-12:
+        return np.zeros(3)
+    return angle / (2 * np.sin(angle)) * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+
+
+def run_grid(world, model, spacing_m=0.08, steps=3, margin_rad=0.1, seed=0):
+    """Moves the arm through the grid (the neck held still); returns the per-target errors."""
+    chain = model.chain()
+    lower, upper = model.limits_in_robot_order()
+    lower, upper = lower + margin_rad, upper - margin_rad
+    start = world.measured_positions()
+    neck = [i for i, j in enumerate(world.description.joints) if j.group == "neck"]
+    lower[neck] = upper[neck] = start[neck]
+    rng = np.random.default_rng(seed)
+    results = {"targets": 0, "reached": 0, "translation_m": [], "rotation_rad": []}
+    for target in grid_targets(model.T_cam_hand_reference, spacing_m, steps):
+        results["targets"] += 1
+        readings = solve(chain, target, lower, upper, start, rng)
+        if readings is None:
+            continue
+        results["reached"] += 1
+        world.command(readings)
+        world.advance(FRAME_S)
+        settle(world)
+        predicted = chain.forward(world.measured_positions())
+        truth = world.frame_truth().T_cam_hand
+        results["translation_m"].append((predicted[:3, 3] - truth[:3, 3]).tolist())
+        results["rotation_rad"].append(rotation_vector(predicted[:3, :3].T @ truth[:3, :3]).tolist())
+    world.command(start)
+    settle(world)
+    return results

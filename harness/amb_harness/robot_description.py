@@ -1,0 +1,304 @@
+"""The robot description: a small TOML (camera, hand and camera bodies, joints in kinematic order with
+their limits, encoders and CAN nodes) beside an MJCF model of the bodies, joints and geoms.
+
+The angles are the robot's own: zero is where the incremental encoder reads zero after homing. Every
+key is checked; a missing, mistyped or out-of-range value raises RobotDescriptionError naming the file
+and the key, e.g. ``bert.toml: joint[3] (shoulder_abduction).max_speed_rad_s: must be > 0, got -1``.
+The MJCF must hold every joint of the TOML (as a hinge, each further along the chain than the joint
+before it in its group), the hand and camera bodies, a camera in the camera body and a keyframe named
+``start``: the default start pose, true joint angles where the hand is in view.
+"""
+import math
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+from amb_harness.paths import ROBOTS
+
+DEFAULT_ROBOT = ROBOTS / "bert" / "bert.toml"
+SCHEMA = 1
+START_KEYFRAME = "start"
+
+
+class RobotDescriptionError(ValueError):
+    """A robot description file is missing a key or has a wrong or inconsistent value."""
+
+
+@dataclass(frozen=True)
+class CameraSpec:
+    width: int
+    height: int
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+    rate_hz: float
+    depth_min_m: float
+    depth_max_m: float
+    projector_baseline_m: float
+
+
+@dataclass(frozen=True)
+class JointSpec:
+    name: str
+    group: str
+    lower_rad: float
+    upper_rad: float
+    max_speed_rad_s: float
+    max_accel_rad_s2: float
+    homing_uncertainty_rad: float
+    encoder_counts_per_rev: int
+    gear_ratio: float
+    can_node_id: int
+
+    @property
+    def encoder_count_rad(self):
+        """The joint angle of one encoder count (counts are per motor revolution, before the gear)."""
+        return 2.0 * math.pi / (self.encoder_counts_per_rev * self.gear_ratio)
+
+
+@dataclass(frozen=True)
+class RobotDescription:
+    name: str
+    path: Path                  # the TOML
+    model_path: Path            # the MJCF
+    hand_body: str
+    camera_body: str
+    camera: CameraSpec
+    joints: tuple               # JointSpec, in kinematic order
+    start_positions_rad: tuple  # true joint angles of the MJCF keyframe "start", in joint order
+
+    @property
+    def joint_names(self):
+        return [joint.name for joint in self.joints]
+
+
+def exploratory_limits(joint):
+    """Sec. 5.1.1: with the power-on zero within alpha of the true zero, commands in the robot's own frame
+    stay inside [min(lower + alpha, 0), max(upper - alpha, 0)] until the joint is homed."""
+    alpha = joint.homing_uncertainty_rad
+    return min(joint.lower_rad + alpha, 0.0), max(joint.upper_rad - alpha, 0.0)
+
+
+def load_robot_description(path=None):
+    """Reads and checks a robot description (default robots/bert/bert.toml) and its MJCF."""
+    path = Path(path) if path is not None else DEFAULT_ROBOT
+    where = _Where(path.name)
+    try:
+        with open(path, "rb") as toml_file:
+            document = tomllib.load(toml_file)
+    except OSError as error:
+        raise RobotDescriptionError(f"{path}: cannot read the robot description: {error.strerror}") from None
+    except tomllib.TOMLDecodeError as error:
+        raise RobotDescriptionError(f"{path.name}: not valid TOML: {error}") from None
+
+    schema = _integer(document, "schema", where.key("schema"), minimum=1)
+    if schema != SCHEMA:
+        raise RobotDescriptionError(f"{where.key('schema')}: must be {SCHEMA}, got {schema}")
+    robot = _table(document, "robot", where.key("robot"))
+    camera_table = _table(document, "camera", where.key("camera"))
+    joint_tables = document.get("joint")
+    if not isinstance(joint_tables, list) or not joint_tables:
+        raise RobotDescriptionError(f"{where.key('joint')}: must be one or more [[joint]] tables")
+
+    model_name = _string(robot, "model", where.key("robot.model"))
+    model_path = path.parent / model_name
+    if not model_path.is_file():
+        raise RobotDescriptionError(f"{where.key('robot.model')}: no such file {model_name} beside {path.name}")
+    camera = _camera(camera_table, where)
+    joints = tuple(_joint(table, index, where) for index, table in enumerate(joint_tables))
+    _check_unique(joints, "name", where)
+    _check_unique(joints, "can_node_id", where)
+    hand_body = _string(robot, "hand_body", where.key("robot.hand_body"))
+    camera_body = _string(robot, "camera_body", where.key("robot.camera_body"))
+    start = _check_model(model_path, joints, hand_body, camera_body, where)
+    return RobotDescription(
+        name=_string(robot, "name", where.key("robot.name")), path=path, model_path=model_path,
+        hand_body=hand_body, camera_body=camera_body, camera=camera, joints=joints,
+        start_positions_rad=start)
+
+
+class _Where:
+    """Names a key of the description file in an error message."""
+
+    def __init__(self, file_name):
+        self.file_name = file_name
+
+    def key(self, dotted):
+        return f"{self.file_name}: {dotted}"
+
+
+def _table(parent, key, where):
+    value = parent.get(key)
+    if not isinstance(value, dict):
+        raise RobotDescriptionError(f"{where}: missing table" if value is None else f"{where}: must be a table")
+    return value
+
+
+def _value(table, key, where):
+    if key not in table:
+        raise RobotDescriptionError(f"{where}: missing")
+    return table[key]
+
+
+def _string(table, key, where):
+    value = _value(table, key, where)
+    if not isinstance(value, str) or not value:
+        raise RobotDescriptionError(f"{where}: must be a non-empty string, got {value!r}")
+    return value
+
+
+def _integer(table, key, where, minimum=None, maximum=None):
+    value = _value(table, key, where)
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise RobotDescriptionError(f"{where}: must be an integer, got {value!r}")
+    if minimum is not None and value < minimum:
+        raise RobotDescriptionError(f"{where}: must be >= {minimum}, got {value}")
+    if maximum is not None and value > maximum:
+        raise RobotDescriptionError(f"{where}: must be <= {maximum}, got {value}")
+    return value
+
+
+def _number(table, key, where, positive=False, non_negative=False):
+    value = _value(table, key, where)
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise RobotDescriptionError(f"{where}: must be a finite number, got {value!r}")
+    if positive and value <= 0:
+        raise RobotDescriptionError(f"{where}: must be > 0, got {value}")
+    if non_negative and value < 0:
+        raise RobotDescriptionError(f"{where}: must be >= 0, got {value}")
+    return float(value)
+
+
+def _camera(table, where):
+    def key(name):
+        return where.key(f"camera.{name}")
+    width = _integer(table, "width", key("width"), minimum=1)
+    height = _integer(table, "height", key("height"), minimum=1)
+    camera = CameraSpec(
+        width=width, height=height,
+        fx=_number(table, "fx", key("fx"), positive=True), fy=_number(table, "fy", key("fy"), positive=True),
+        cx=_number(table, "cx", key("cx")), cy=_number(table, "cy", key("cy")),
+        rate_hz=_number(table, "rate_hz", key("rate_hz"), positive=True),
+        depth_min_m=_number(table, "depth_min_m", key("depth_min_m"), positive=True),
+        depth_max_m=_number(table, "depth_max_m", key("depth_max_m"), positive=True),
+        projector_baseline_m=_number(table, "projector_baseline_m", key("projector_baseline_m"), positive=True))
+    if not 0 <= camera.cx <= width - 1:
+        raise RobotDescriptionError(f"{key('cx')}: must be inside the image [0, {width - 1}], got {camera.cx}")
+    if not 0 <= camera.cy <= height - 1:
+        raise RobotDescriptionError(f"{key('cy')}: must be inside the image [0, {height - 1}], got {camera.cy}")
+    if camera.depth_max_m <= camera.depth_min_m:
+        raise RobotDescriptionError(
+            f"{key('depth_max_m')}: must be > depth_min_m ({camera.depth_min_m}), got {camera.depth_max_m}")
+    return camera
+
+
+def _joint(table, index, where):
+    if not isinstance(table, dict):
+        raise RobotDescriptionError(f"{where.key(f'joint[{index}]')}: must be a table")
+    name = _string(table, "name", where.key(f"joint[{index}].name"))
+
+    def key(field):
+        return where.key(f"joint[{index}] ({name}).{field}")
+    joint = JointSpec(
+        name=name, group=_string(table, "group", key("group")),
+        lower_rad=_number(table, "lower_rad", key("lower_rad")),
+        upper_rad=_number(table, "upper_rad", key("upper_rad")),
+        max_speed_rad_s=_number(table, "max_speed_rad_s", key("max_speed_rad_s"), positive=True),
+        max_accel_rad_s2=_number(table, "max_accel_rad_s2", key("max_accel_rad_s2"), positive=True),
+        homing_uncertainty_rad=_number(table, "homing_uncertainty_rad", key("homing_uncertainty_rad"),
+                                       non_negative=True),
+        encoder_counts_per_rev=_integer(table, "encoder_counts_per_rev", key("encoder_counts_per_rev"), minimum=1),
+        gear_ratio=_number(table, "gear_ratio", key("gear_ratio"), positive=True),
+        can_node_id=_integer(table, "can_node_id", key("can_node_id"), minimum=1, maximum=127))
+    # Sec. 5.1.1 takes, without loss of generality, lower <= 0 <= upper: zero is inside the range.
+    if joint.lower_rad > 0:
+        raise RobotDescriptionError(
+            f"{key('lower_rad')}: must be <= 0 (zero is inside the range), got {joint.lower_rad}")
+    if joint.upper_rad < 0:
+        raise RobotDescriptionError(
+            f"{key('upper_rad')}: must be >= 0 (zero is inside the range), got {joint.upper_rad}")
+    if joint.upper_rad <= joint.lower_rad:
+        raise RobotDescriptionError(
+            f"{key('upper_rad')}: must be > lower_rad ({joint.lower_rad}), got {joint.upper_rad}")
+    return joint
+
+
+def _check_unique(joints, field, where):
+    seen = {}
+    for index, joint in enumerate(joints):
+        value = getattr(joint, field)
+        if value in seen:
+            raise RobotDescriptionError(
+                f"{where.key(f'joint[{index}] ({joint.name}).{field}')}: {value!r} is already used by "
+                f"joint[{seen[value]}]")
+        seen[value] = index
+
+
+def _check_model(model_path, joints, hand_body, camera_body, where):
+    """Checks the MJCF against the TOML; returns the start pose (true angles in joint order)."""
+    import mujoco  # the MJCF is only read here; rendering chooses its own OpenGL backend (sim/render.py)
+
+    mjcf = model_path.name
+    try:
+        model = mujoco.MjModel.from_xml_path(str(model_path))
+    except ValueError as error:
+        raise RobotDescriptionError(f"{mjcf}: MuJoCo cannot load it: {error}") from None
+    bodies = {}
+    for key, name in (("robot.hand_body", hand_body), ("robot.camera_body", camera_body)):
+        body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)
+        if body < 0:
+            raise RobotDescriptionError(f"{where.key(key)}: no body named '{name}' in {mjcf}")
+        bodies[name] = body
+    if not any(model.cam_bodyid[camera] == bodies[camera_body] for camera in range(model.ncam)):
+        raise RobotDescriptionError(f"{mjcf}: body '{camera_body}' (robot.camera_body) holds no camera")
+
+    previous_in_group = {}
+    for index, joint in enumerate(joints):
+        key = where.key(f"joint[{index}] ({joint.name}).name")
+        joint_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, joint.name)
+        if joint_id < 0 or model.jnt_type[joint_id] != mujoco.mjtJoint.mjJNT_HINGE:
+            raise RobotDescriptionError(f"{key}: no hinge joint named '{joint.name}' in {mjcf}")
+        body = model.jnt_bodyid[joint_id]
+        if not any(_is_ancestor(model, body, moved) for moved in bodies.values()):
+            raise RobotDescriptionError(f"{key}: moves neither '{hand_body}' nor '{camera_body}' in {mjcf}")
+        before = previous_in_group.get(joint.group)
+        if before is not None and not _is_ancestor(model, before[1], body):
+            raise RobotDescriptionError(
+                f"{key}: listed after {before[0]} in group '{joint.group}' but not further along the chain in {mjcf}")
+        previous_in_group[joint.group] = (joint.name, body)
+    described = {joint.name for joint in joints}
+    for joint_id in range(model.njnt):
+        name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_JOINT, joint_id)
+        if name not in described:
+            raise RobotDescriptionError(f"{mjcf}: joint '{name}' is not described in {where.file_name}")
+    return _start_pose(model, mujoco, joints, where, mjcf)
+
+
+def _is_ancestor(model, ancestor, body):
+    """True when body is the ancestor or lies below it in the MJCF tree."""
+    while True:
+        if body == ancestor:
+            return True
+        if body == 0:
+            return False
+        body = model.body_parentid[body]
+
+
+def _start_pose(model, mujoco, joints, where, mjcf):
+    key_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, START_KEYFRAME)
+    if key_id < 0:
+        raise RobotDescriptionError(f"{mjcf}: no keyframe named '{START_KEYFRAME}' (the default start pose)")
+    qpos = model.key_qpos[key_id]
+    start = []
+    for joint in joints:
+        angle = float(qpos[model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, joint.name)]])
+        # The encoder then reads inside the limits whatever the power-on offset (within alpha).
+        low = joint.lower_rad + joint.homing_uncertainty_rad
+        high = joint.upper_rad - joint.homing_uncertainty_rad
+        if not low <= angle <= high:
+            raise RobotDescriptionError(
+                f"{mjcf}: keyframe '{START_KEYFRAME}' puts {joint.name} at {angle} rad, outside the limits less "
+                f"the homing uncertainty [{low:.4f}, {high:.4f}] of {where.file_name}")
+        start.append(angle)
+    return tuple(start)

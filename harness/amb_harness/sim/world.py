@@ -1,0 +1,192 @@
+"""SimWorld: the simulated robot with its Kinect in a room, with the ground truth of everything.
+
+The robot's joints follow EPOS-like position profiles (joint_profiles.py) and are read by incremental
+encoders whose power-on zero is off by a hidden offset: reading = true angle - offset, exactly. The
+world is kinematic: advance(dt) moves time on and every joint, distractor and light is where its closed
+form puts it. capture() renders the Kinect's view at the current time and adds its noise (kinect.py);
+frame_truth() gives the hand's pose and mask and the joint angles at the current time.
+
+Everything random (offsets, noise, distractors) is drawn from `seed`: the same seed and the same calls
+give the same frames bit for bit. Call close() (or use `with`) to free the renderer.
+"""
+import math
+import numbers
+
+import mujoco
+import numpy as np
+
+from amb_harness.sim.distractors import Distractors
+from amb_harness.sim.environment import FLOOR_Z_M, TABLE_TOP_Z_M
+from amb_harness.sim.frame import Frame, FrameTruth
+from amb_harness.sim.hand_mesh import hand_mesh_from_model
+from amb_harness.sim.joint_profiles import JointProfiles
+from amb_harness.sim.kinect import KinectNoise
+from amb_harness.sim.model import build_model
+from amb_harness.sim.render import OffscreenCamera
+from amb_harness.sim.scene import SceneOptions
+
+
+class SimWorld:
+    def __init__(self, description, seed=0, scene=None, homing_offsets=None, start_positions=None):
+        """homing_offsets: the hidden power-on offsets (rad, one per joint, each within the joint's
+        homing_uncertainty_rad); None draws them uniformly within +-homing_uncertainty_rad from seed.
+        start_positions: true joint angles at t = 0, the joints at rest; None is the description's start pose."""
+        self.description = description
+        self.scene = scene if scene is not None else SceneOptions()
+        offsets_seed, depth_seed, colour_seed, distractor_seed = np.random.SeedSequence(seed).spawn(4)
+        offsets = self._homing_offsets(homing_offsets, np.random.default_rng(offsets_seed))
+        start = self._start_positions(start_positions)
+        self.time = 0.0
+        self._profiles = JointProfiles(description.joints, start, offsets)
+        self._distractors = Distractors(self.scene, np.random.default_rng(distractor_seed), TABLE_TOP_Z_M, FLOOR_Z_M)
+        self.model, camera_name = build_model(description, self.scene, self._distractors)
+        self._distractors.bind(self.model)
+        self.data = mujoco.MjData(self.model)
+        self._qpos_addresses = [self.model.jnt_qposadr[self._id(mujoco.mjtObj.mjOBJ_JOINT, joint.name)]
+                                for joint in description.joints]
+        self._hand_body = self._id(mujoco.mjtObj.mjOBJ_BODY, description.hand_body)
+        self._camera_body = self._id(mujoco.mjtObj.mjOBJ_BODY, description.camera_body)
+        self._hand_geoms = np.flatnonzero(self.model.geom_bodyid == self._hand_body)
+        camera = description.camera
+        self._camera = OffscreenCamera(self.model, camera_name, camera.width, camera.height)
+        self._noise = KinectNoise(camera, np.random.default_rng(depth_seed), np.random.default_rng(colour_seed))
+        self._rgb_noise_free = np.empty((camera.height, camera.width, 3), np.uint8)
+        self._depth_noise_free = np.empty((camera.height, camera.width), np.float32)
+        self._posed_time = self._rendered_time = None
+        self._frame_index = 0
+
+    # -- the robot, as its controllers see it -------------------------------------------------------
+    def command(self, targets_rad, max_speeds_rad_s=None):
+        """Starts a move of every joint to targets_rad (the robot's own, encoder frame) at max_speeds_rad_s
+        (None: each joint's maximum). A target outside the joint limits raises JointLimitError naming the
+        joint, and nothing moves."""
+        self._profiles.command(self.time, targets_rad, max_speeds_rad_s)
+
+    def advance(self, dt):
+        """Moves simulated time on by dt seconds."""
+        if not (isinstance(dt, numbers.Real) and math.isfinite(dt) and dt >= 0):
+            raise ValueError(f"advance: dt must be a finite number of seconds >= 0, got {dt!r}")
+        self.time += dt
+
+    def measured_positions(self):
+        """What the incremental encoders read (rad): true angle - power-on offset."""
+        return self._profiles.measured(self.time)
+
+    def true_positions(self):
+        return self._profiles.true(self.time)
+
+    def is_settled(self):
+        """Every joint has reached its target and stopped."""
+        return self._profiles.settled(self.time)
+
+    # -- the Kinect --------------------------------------------------------------------------------
+    def capture(self):
+        """The Kinect's frame at the current time: registered depth (uint16 mm) and colour, with noise."""
+        self._render_noise_free()
+        frame = Frame(depth_mm=self._noise.depth_mm(self._depth_noise_free),
+                      rgb=self._noise.colour(self._rgb_noise_free), time=self.time, index=self._frame_index)
+        self._frame_index += 1
+        return frame
+
+    def render_noise_free(self):
+        """The rendered colour (uint8) and depth (float32 metres, 0 where nothing is) at the current
+        time, before the Kinect's noise; the arrays are the world's and change with the next render."""
+        self._render_noise_free()
+        return self._rgb_noise_free, self._depth_noise_free
+
+    # -- ground truth ------------------------------------------------------------------------------
+    def frame_truth(self):
+        """The truth at the current time (that of the last capture when called right after it)."""
+        self._render_noise_free()
+        T_base_cam = self._pose_of(self._camera_body)
+        T_cam_hand = np.linalg.inv(T_base_cam) @ self._pose_of(self._hand_body)
+        measured = self.measured_positions()
+        return FrameTruth(time=self.time, T_cam_hand=T_cam_hand, T_base_cam=T_base_cam,
+                          hand_mask=self._camera.segment(self.data, self._hand_geoms),
+                          joints_true=measured + self._profiles.offsets, joints_measured=measured,
+                          depth_noise_free_m=self._depth_noise_free.copy())
+
+    def robot_truth(self):
+        """The truth of the robot: its hidden homing offsets; every joint's axis (unit direction and a
+        point, metres) in the camera frame with all joints at zero, and T_base_cam there; the hand mesh
+        (vertices in the hand frame, triangle faces) as rendered."""
+        zero_pose = mujoco.MjData(self.model)
+        mujoco.mj_kinematics(self.model, zero_pose)
+        T_base_cam = self._pose_of(self._camera_body, zero_pose)
+        R_cam_base, t_cam_base = T_base_cam[:3, :3].T, -T_base_cam[:3, :3].T @ T_base_cam[:3, 3]
+        joint_ids = [self._id(mujoco.mjtObj.mjOBJ_JOINT, joint.name) for joint in self.description.joints]
+        directions = zero_pose.xaxis[joint_ids] @ R_cam_base.T
+        points = zero_pose.xanchor[joint_ids] @ R_cam_base.T + t_cam_base
+        vertices, faces = hand_mesh_from_model(self.model, self._hand_body)
+        return {"joint_names": self.description.joint_names,
+                "homing_offsets": self._profiles.offsets.copy(),
+                "joint_axis_directions": directions, "joint_axis_points": points,
+                "T_base_cam_zero": T_base_cam,
+                "hand_vertices": vertices, "hand_faces": faces}
+
+    def close(self):
+        self._camera.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    # -- inside ------------------------------------------------------------------------------------
+    def _render_noise_free(self):
+        if self._rendered_time != self.time:
+            self._pose_world()
+            self._camera.render(self.data, self._rgb_noise_free, self._depth_noise_free)
+            self._rendered_time = self.time
+
+    def _pose_world(self):
+        """Puts the joints, distractors and lights where they are at the current time."""
+        if self._posed_time == self.time:
+            return
+        self.data.qpos[self._qpos_addresses] = self.true_positions()
+        self._distractors.place(self.model, self.data, self.time)
+        mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_camlight(self.model, self.data)
+        self._posed_time = self.time
+
+    def _pose_of(self, body, data=None):
+        if data is None:
+            self._pose_world()
+            data = self.data
+        pose = np.eye(4)
+        pose[:3, :3] = data.xmat[body].reshape(3, 3)
+        pose[:3, 3] = data.xpos[body]
+        return pose
+
+    def _id(self, kind, name):
+        return mujoco.mj_name2id(self.model, kind, name)
+
+    def _homing_offsets(self, homing_offsets, rng):
+        joints = self.description.joints
+        if homing_offsets is None:
+            alphas = np.array([joint.homing_uncertainty_rad for joint in joints])
+            return rng.uniform(-alphas, alphas)
+        offsets = self._per_joint(homing_offsets, "homing_offsets")
+        for joint, offset in zip(joints, offsets):
+            if abs(offset) > joint.homing_uncertainty_rad:
+                raise ValueError(f"homing_offsets: {joint.name}: {offset} rad is beyond its "
+                                 f"homing_uncertainty_rad {joint.homing_uncertainty_rad}")
+        return offsets
+
+    def _start_positions(self, start_positions):
+        if start_positions is None:
+            return np.array(self.description.start_positions_rad)
+        start = self._per_joint(start_positions, "start_positions")
+        for joint, angle in zip(self.description.joints, start):
+            if not joint.lower_rad <= angle <= joint.upper_rad:
+                raise ValueError(f"start_positions: {joint.name}: {angle} rad is outside its range "
+                                 f"[{joint.lower_rad}, {joint.upper_rad}]")
+        return start
+
+    def _per_joint(self, values, what):
+        values = np.asarray(values, dtype=np.float64)
+        count = len(self.description.joints)
+        if values.shape != (count,) or not np.all(np.isfinite(values)):
+            raise ValueError(f"{what}: expected {count} finite values (one per joint), got {values.tolist()}")
+        return values

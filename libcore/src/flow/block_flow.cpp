@@ -1,0 +1,150 @@
+// block_flow.cpp: the block grid, the padded frames and the per-block search (Sec. 4.2.1).
+#include "amb/flow/block_flow.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "amb/flow/subpixel.hpp"
+
+namespace amb {
+namespace {
+
+constexpr std::int32_t kMaxSide = 16384;  // frames larger than this are refused (sizes stay in int range)
+
+int lanes_for(int radius) { return (2 * radius + 1 + 7) / 8 * 8; }
+int pad_for(int radius) { return (radius + 16 + 31) / 32 * 32; }
+std::ptrdiff_t stride_for(int width, int radius) { return (width + 2 * pad_for(radius) + 63) / 64 * 64; }
+std::size_t frame_bytes(const amb_block_flow_config &c) {
+    return static_cast<std::size_t>(stride_for(c.width, c.radius)) * static_cast<std::size_t>(c.height + 2 * c.radius);
+}
+
+}  // namespace
+
+int BlockFlow::check_config(const Config &c, ErrorText &why) {
+    if (c.width < AMB_FLOW_BLOCK_SIZE || c.height < AMB_FLOW_BLOCK_SIZE || c.width > kMaxSide || c.height > kMaxSide)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "frame size %dx%d must be within %dx%d..%dx%d", c.width, c.height,
+                        AMB_FLOW_BLOCK_SIZE, AMB_FLOW_BLOCK_SIZE, kMaxSide, kMaxSide);
+    if (c.radius < 1 || c.radius > AMB_FLOW_MAX_RADIUS)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "radius %d must be within 1..%d", c.radius, AMB_FLOW_MAX_RADIUS);
+    if (c.kernel < AMB_FLOW_KERNEL_AUTO || c.kernel > AMB_FLOW_KERNEL_AVX2)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "kernel %d is not an amb_flow_kernel", static_cast<int>(c.kernel));
+    if (!flow::kernel_available(c.kernel))
+        return why.fail(AMB_E_INVALID_ARGUMENT, "kernel %s cannot run on this CPU", amb_flow_kernel_name(c.kernel));
+    if (c.subpixel < AMB_FLOW_SUBPIXEL_NONE || c.subpixel > AMB_FLOW_SUBPIXEL_EQUIANGULAR)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "subpixel %d is not an amb_flow_subpixel", static_cast<int>(c.subpixel));
+    return AMB_OK;
+}
+
+BlockFlow::BlockFlow(const Config &c)
+    : config_(c),
+      kernel_(flow::resolve_kernel(c.kernel)),
+      search_(flow::kernel_function(kernel_)),
+      blocks_x_(c.width / AMB_FLOW_BLOCK_SIZE),
+      blocks_y_(c.height / AMB_FLOW_BLOCK_SIZE),
+      lanes_(lanes_for(c.radius)),
+      pad_(pad_for(c.radius)),
+      stride_(stride_for(c.width, c.radius)) {}
+
+void BlockFlow::lay_out(MemoryLayout &layout, const Config &c, BlockFlow *self) {
+    const std::size_t rows = 2 * static_cast<std::size_t>(c.radius) + 1;
+    const std::size_t lanes = static_cast<std::size_t>(lanes_for(c.radius));
+    std::uint8_t *frame_a = layout.take<std::uint8_t>(frame_bytes(c));
+    std::uint8_t *frame_b = layout.take<std::uint8_t>(frame_bytes(c));
+    std::uint16_t *costs = layout.take<std::uint16_t>(rows * lanes);
+    std::uint32_t *rank_of_lane = layout.take<std::uint32_t>(rows * lanes);
+    std::uint16_t *lane_of_rank = layout.take<std::uint16_t>(rows * rows);
+    amb_block_motion *motions = layout.take<amb_block_motion>(
+        static_cast<std::size_t>(c.width / AMB_FLOW_BLOCK_SIZE) * static_cast<std::size_t>(c.height / AMB_FLOW_BLOCK_SIZE));
+    if (!self) return;
+    // The pads (and any cost a kernel does not write) are read but never chosen; zero them once so that
+    // every byte a kernel reads is defined.
+    std::memset(frame_a, 0, frame_bytes(c));
+    std::memset(frame_b, 0, frame_bytes(c));
+    std::memset(costs, 0, rows * lanes * sizeof *costs);
+    self->previous_ = frame_a;
+    self->latest_ = frame_b;
+    self->costs_ = costs;
+    self->rank_of_lane_ = rank_of_lane;
+    self->lane_of_rank_ = lane_of_rank;
+    self->motions_ = motions;
+    self->fill_rank_tables();
+}
+
+// Ranks every displacement by the tie-break order of the reference: least dx^2 + dy^2, then least dy,
+// then least dx. Counting the displacements that come before each one needs no sort (and no memory).
+void BlockFlow::fill_rank_tables() {
+    const int r = config_.radius;
+    std::fill(rank_of_lane_, rank_of_lane_ + (2 * r + 1) * lanes_, 0u);
+    for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+            std::uint32_t before = 0;
+            for (int ey = -r; ey <= r; ++ey)
+                for (int ex = -r; ex <= r; ++ex) {
+                    const int n = dx * dx + dy * dy, m = ex * ex + ey * ey;
+                    before += m < n || (m == n && (ey < dy || (ey == dy && ex < dx)));
+                }
+            const int lane = (dy + r) * lanes_ + dx + r;
+            rank_of_lane_[lane] = before;
+            lane_of_rank_[before] = static_cast<std::uint16_t>(lane);
+        }
+    }
+}
+
+int BlockFlow::push(const amb_grey_image &frame) {
+    if (!frame.pixels) return error_.fail(AMB_E_INVALID_ARGUMENT, "frame has no pixels");
+    if (frame.width != config_.width || frame.height != config_.height)
+        return error_.fail(AMB_E_INVALID_ARGUMENT, "frame is %dx%d, the flow was configured for %dx%d", frame.width,
+                           frame.height, config_.width, config_.height);
+    if (frame.stride < frame.width)
+        return error_.fail(AMB_E_INVALID_ARGUMENT, "stride %d is less than width %d", frame.stride, frame.width);
+
+    std::swap(previous_, latest_);
+    std::uint8_t *interior = latest_ + config_.radius * stride_ + pad_;
+    for (std::int32_t v = 0; v < config_.height; ++v)
+        std::memcpy(interior + v * stride_, frame.pixels + static_cast<std::ptrdiff_t>(v) * frame.stride,
+                    static_cast<std::size_t>(config_.width));
+    frames_ = std::min(frames_ + 1, 2);
+    if (has_motion()) compute_motions();
+    error_.clear();
+    return AMB_OK;
+}
+
+void BlockFlow::compute_motions() {
+    const int r = config_.radius, size = AMB_FLOW_BLOCK_SIZE;
+    const std::ptrdiff_t interior = config_.radius * stride_ + pad_;
+    flow::SadSearch search{};
+    search.stride = stride_;
+    search.radius = r;
+    search.lanes = lanes_;
+    search.rank_of_lane = rank_of_lane_;
+    search.lane_of_rank = lane_of_rank_;
+    for (std::int32_t by = 0; by < blocks_y_; ++by) {
+        const int y = by * size;
+        search.dy_min = std::max(-r, -y);
+        search.dy_max = std::min(r, config_.height - size - y);
+        for (std::int32_t bx = 0; bx < blocks_x_; ++bx) {
+            const int x = bx * size;
+            search.dx_min = std::max(-r, -x);
+            search.dx_max = std::min(r, config_.width - size - x);
+            search.block = previous_ + interior + y * stride_ + x;
+            search.origin = latest_ + interior + y * stride_ + x;
+            const flow::BlockMatch match = search_(search, costs_);
+
+            amb_block_motion &motion = motions_[by * blocks_x_ + bx];
+            motion.search_dx = match.dx;
+            motion.search_dy = match.dy;
+            motion.sad = match.sad;
+            motion.dx = match.dx;
+            motion.dy = match.dy;
+            if (config_.subpixel == AMB_FLOW_SUBPIXEL_NONE) continue;
+            // Refine x and y separately where both neighbours were searched.
+            const std::uint16_t *at = costs_ + (match.dy + r) * lanes_ + match.dx + r;
+            if (match.dx > search.dx_min && match.dx < search.dx_max)
+                motion.dx += flow::subpixel_offset(config_.subpixel, at[-1], match.sad, at[1]);
+            if (match.dy > search.dy_min && match.dy < search.dy_max)
+                motion.dy += flow::subpixel_offset(config_.subpixel, at[-lanes_], match.sad, at[lanes_]);
+        }
+    }
+}
+
+}  // namespace amb

@@ -1,0 +1,64 @@
+"""amb-host as a user runs it: --help, --version, and config check on good and bad robot descriptions."""
+import subprocess
+
+import pytest
+
+
+@pytest.fixture(scope="module")
+def amb_host(build_dir):
+    program = build_dir / "firmware_host" / "app" / "amb-host"
+    if not program.exists():
+        pytest.fail(f"{program} was not built")
+    return program
+
+
+def run(program, *args):
+    return subprocess.run([str(program), *map(str, args)], capture_output=True, text=True, timeout=30)
+
+
+def test_help_lists_the_config_command(amb_host):
+    result = run(amb_host, "--help")
+    assert result.returncode == 0
+    assert "config check FILE" in result.stdout
+
+
+def test_version_names_program_and_libcore(amb_host):
+    result = run(amb_host, "--version")
+    assert result.returncode == 0
+    assert result.stdout.startswith("amb-host ") and "(libcore " in result.stdout
+
+
+def test_config_check_summarises_the_bert_description(amb_host, repo_root):
+    result = run(amb_host, "config", "check", repo_root / "robots" / "bert" / "bert.toml")
+    assert result.returncode == 0, result.stderr
+    rows = [line.split() for line in result.stdout.splitlines() if line[:1].isdigit()]
+    assert [row[1] for row in rows][:3] == ["neck_pan", "neck_tilt", "shoulder_flexion"]
+    assert len(rows) == 9
+    elbow = rows[5]
+    # limits 0..2.3, exploratory [min(0 + 0.08, 0), max(2.3 - 0.08, 0)] (Sec. 5.1.1)
+    assert [float(v) for v in elbow[4:8]] == [0.0, 2.3, 0.0, 2.22]
+
+
+def test_config_check_rejects_a_bad_value_naming_file_and_key(amb_host, repo_root, tmp_path):
+    text = (repo_root / "robots" / "bert" / "bert.toml").read_text()
+    marker = 'name = "shoulder_abduction"'
+    head, tail = text.split(marker)
+    tail = tail.replace("max_speed_rad_s = 0.5", "max_speed_rad_s = -1", 1)
+    bad = tmp_path / "bert.toml"
+    bad.write_text(head + marker + tail)
+    result = run(amb_host, "config", "check", bad)
+    assert result.returncode == 1
+    assert f"{bad}: joint[3] (shoulder_abduction).max_speed_rad_s: must be > 0, got -1" in result.stderr
+
+
+def test_config_check_rejects_a_missing_file(amb_host, tmp_path):
+    result = run(amb_host, "config", "check", tmp_path / "absent.toml")
+    assert result.returncode == 1
+    assert "absent.toml: cannot be read" in result.stderr
+
+
+@pytest.mark.parametrize("args", [[], ["config"], ["config", "verify", "x.toml"], ["fly"]])
+def test_usage_errors_exit_with_2(amb_host, args):
+    result = run(amb_host, *args)
+    assert result.returncode == 2
+    assert result.stderr

@@ -1,0 +1,59 @@
+"""The CANopen stack against references it did not write: Wireshark's dissection of a real EPOS capture and
+python-canopen (a separate implementation) as master and as slave, both over the socketpair transport."""
+import pytest
+
+from amb_harness.evals import canopen as canopen_eval
+
+
+@pytest.fixture(scope="module")
+def python_canopen():
+    from amb_harness.benches.canopen import ensure_python_canopen
+    try:
+        return ensure_python_canopen()
+    except Exception as error:  # no network, no pip: the peer cannot be had
+        pytest.skip(f"python-canopen is not installed and could not be installed: {error}")
+
+
+@pytest.fixture(scope="module")
+def capture(shared_data, build_dir):
+    path = shared_data / "epos_capture" / "canopen_ok.pcapng"
+    if not path.exists():
+        pytest.skip(f"the real EPOS capture {path} is absent")
+    return path
+
+
+def test_decoding_of_the_real_capture_matches_wireshark_on_every_frame(capture):
+    ours = canopen_eval.decode_with_amb_host(capture)
+    theirs = canopen_eval.parse_wireshark(capture.with_name("canopen_ok.wireshark.txt"))
+    assert len(theirs) == 149
+    matched, differences = canopen_eval.compare_with_wireshark(ours, theirs)
+    assert differences == []
+    assert matched == 149
+    statusword = ours[130]  # frame 131: node 1 answers the statusword read with 0x0140
+    assert (statusword["command"], statusword["index"], statusword["data"]) == ("Initiate upload response", 0x6041, "40010000")
+
+
+def test_python_canopen_master_drives_our_simulated_epos_to_a_profile_move(build_dir, python_canopen):
+    result = canopen_eval.python_canopen_drives_simulated_epos(python_canopen, target=20000)
+    assert result["device_type"] == 0x00020192
+    assert result["device_name"] == "EPOS 24/5 (simulated)"
+    assert result["op_mode"] == "PROFILED POSITION"
+    assert result["state"] == "OPERATION ENABLED"
+    assert result["set_point_acknowledged"] and result["target_reached"]
+    assert abs(result["position"] - 20000) <= 20
+
+
+def test_our_master_configures_and_drives_a_python_canopen_local_node(build_dir, python_canopen):
+    result = canopen_eval.our_master_drives_local_node(python_canopen)
+    report = result["report"]
+    assert report["error"] == ""
+    assert report["device_type"] == 0x00020192                  # expedited upload
+    assert report["device_name"] == "python-canopen local node"  # segmented upload
+    assert result["domain"] == b"segmented download from the amb master"
+    assert report["tpdo_count"] >= 10                            # TPDO1 on every SYNC, as we mapped it
+    assert set(report["statuswords"]) == {0x0237} and set(report["positions"]) == {4242}
+    assert len(result["rpdos_received"]) >= 10                   # RPDO1 as we mapped it
+    assert all(controlword == 0x000F for controlword, _ in result["rpdos_received"])
+    targets = [target for _, target in result["rpdos_received"]]
+    assert targets == sorted(targets) and targets[0] > 1000
+    assert result["ok"]

@@ -1,0 +1,120 @@
+"""The robot description: BERT loads; a corrupt TOML or MJCF is refused naming the file and the key."""
+import math
+import re
+import shutil
+
+import pytest
+
+from amb_harness.robot_description import (DEFAULT_ROBOT, RobotDescriptionError, exploratory_limits,
+                                           load_robot_description)
+
+
+def test_bert_loads_with_its_joints_in_kinematic_order(description):
+    assert description.name == "bert"
+    assert description.joint_names == [
+        "neck_pan", "neck_tilt", "shoulder_flexion", "shoulder_abduction", "shoulder_rotation",
+        "elbow_flexion", "wrist_pronation", "wrist_flexion", "wrist_deviation"]
+    assert [joint.group for joint in description.joints] == ["neck"] * 2 + ["arm"] * 7
+    assert (description.camera.width, description.camera.height) == (640, 480)
+    assert description.model_path.name == "bert.xml" and description.model_path.is_file()
+    assert len(description.start_positions_rad) == 9
+
+
+def test_exploratory_limits_follow_section_5_1_1(description):
+    by_name = {joint.name: joint for joint in description.joints}
+    # shoulder_abduction [-0.3, 1.6] with alpha 0.08 -> [-0.22, 1.52]
+    low, high = exploratory_limits(by_name["shoulder_abduction"])
+    assert low == pytest.approx(-0.22) and high == pytest.approx(1.52)
+    # elbow_flexion [0, 2.3]: lower + alpha > 0, so the lower bound stays at zero
+    assert exploratory_limits(by_name["elbow_flexion"]) == (0.0, pytest.approx(2.22))
+
+
+def test_encoder_count_is_one_motor_count_through_the_gear(description):
+    neck = description.joints[0]
+    assert neck.encoder_count_rad == pytest.approx(2 * math.pi / (2000 * 100.0))
+
+
+@pytest.fixture
+def robot_copy(tmp_path):
+    """A copy of bert.toml and bert.xml to corrupt; edit(pattern, replacement, file) rewrites one line."""
+    for name in ("bert.toml", "bert.xml"):
+        shutil.copy(DEFAULT_ROBOT.parent / name, tmp_path / name)
+
+    def edit(pattern, replacement, file_name="bert.toml", count=1):
+        path = tmp_path / file_name
+        text, replaced = re.subn(pattern, replacement, path.read_text(), count=count, flags=re.M)
+        assert replaced == count, f"{pattern!r} not found in {file_name}"
+        path.write_text(text)
+        return tmp_path / "bert.toml"
+    return edit
+
+
+def refused(path):
+    with pytest.raises(RobotDescriptionError) as caught:
+        load_robot_description(path)
+    return str(caught.value)
+
+
+def test_missing_key_names_file_and_key(robot_copy):
+    path = robot_copy(r"^gear_ratio = 160\.0\n", "")   # the first arm joint's, shoulder_flexion
+    assert refused(path) == "bert.toml: joint[2] (shoulder_flexion).gear_ratio: missing"
+
+
+def test_wrong_type_names_file_and_key(robot_copy):
+    path = robot_copy(r"^width = 640$", 'width = "640"')
+    assert refused(path) == "bert.toml: camera.width: must be an integer, got '640'"
+
+
+def test_out_of_range_names_file_key_and_value(robot_copy):
+    path = robot_copy(r'(name = "shoulder_abduction"[^\[]*?)max_speed_rad_s = 0\.5', r"\1max_speed_rad_s = -1")
+    assert refused(path) == "bert.toml: joint[3] (shoulder_abduction).max_speed_rad_s: must be > 0, got -1"
+
+
+def test_upper_limit_below_lower_is_refused(robot_copy):
+    path = robot_copy(r"^upper_rad = 1\.0$", "upper_rad = -0.5")   # neck_pan
+    assert refused(path).startswith("bert.toml: joint[0] (neck_pan).upper_rad: must be >= 0")
+
+
+def test_duplicate_can_node_is_refused(robot_copy):
+    path = robot_copy(r"^can_node_id = 2$", "can_node_id = 1")
+    assert refused(path) == "bert.toml: joint[1] (neck_tilt).can_node_id: 1 is already used by joint[0]"
+
+
+def test_joint_missing_from_the_mjcf_is_refused(robot_copy):
+    path = robot_copy(r'<joint name="elbow_flexion"', '<joint name="elbow"', "bert.xml")
+    assert refused(path) == "bert.toml: joint[5] (elbow_flexion).name: no hinge joint named 'elbow_flexion' in bert.xml"
+
+
+def test_mjcf_joint_missing_from_the_toml_is_refused(robot_copy):
+    robot_copy(r'(<joint name="wrist_deviation".*\n)', r'\1<joint name="thumb" axis="1 0 0"/>\n', "bert.xml")
+    path = robot_copy(r'(<key name="start" qpos="[^"]*)"', r'\1 0"', "bert.xml")
+    assert refused(path) == "bert.xml: joint 'thumb' is not described in bert.toml"
+
+
+def test_joints_out_of_chain_order_are_refused(robot_copy):
+    # Swap the names of shoulder_flexion and elbow_flexion in the TOML: the order no longer follows the arm.
+    robot_copy(r'^name = "shoulder_flexion"$', 'name = "TMP"')
+    robot_copy(r'^name = "elbow_flexion"$', 'name = "shoulder_flexion"')
+    path = robot_copy(r'^name = "TMP"$', 'name = "elbow_flexion"')
+    assert refused(path) == ("bert.toml: joint[3] (shoulder_abduction).name: listed after elbow_flexion in "
+                             "group 'arm' but not further along the chain in bert.xml")
+
+
+def test_missing_hand_body_is_refused(robot_copy):
+    path = robot_copy(r'^hand_body = "hand"', 'hand_body = "palm"')
+    assert refused(path) == "bert.toml: robot.hand_body: no body named 'palm' in bert.xml"
+
+
+def test_start_pose_outside_the_limits_is_refused(robot_copy):
+    path = robot_copy(r'<key name="start" qpos="[^"]*"', '<key name="start" qpos="0 0 0 0 0 0 0 0 0"', "bert.xml")
+    # elbow_flexion at 0 is inside [0, 2.3] but an encoder offset of -alpha would read below the limit
+    assert "keyframe 'start' puts elbow_flexion at 0.0 rad" in refused(path)
+
+
+def test_mjcf_that_does_not_load_is_refused(robot_copy):
+    path = robot_copy(r"</mujoco>", "", "bert.xml")
+    assert refused(path).startswith("bert.xml: MuJoCo cannot load it:")
+
+
+def test_missing_file_is_named(tmp_path):
+    assert str(tmp_path / "nothing.toml") in refused(tmp_path / "nothing.toml")
