@@ -37,6 +37,9 @@ FLICKER_FREQUENCIES_HZ = (7.3, 13.1, 2.3)  # aliased by the 30 Hz frame rate int
 
 
 class Distractors:
+    """The distractors of a SceneOptions; rng draws their phases and frequencies; table_top_z_m and
+    floor_z_m are where the sliding box and the person-sized box stand."""
+
     def __init__(self, scene, rng, table_top_z_m, floor_z_m):
         self.names = scene.distractors
         self.flicker = scene.flicker

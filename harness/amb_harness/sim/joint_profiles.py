@@ -30,10 +30,9 @@ class JointLimitError(ValueError):
 
 @dataclass(frozen=True)
 class _Segment:
-    """A stretch of constant demand acceleration: demand p(s) = p + v s + a s^2 / 2 for s in [0, duration],
-    s the time since start; y is the joint's (lagged) angle at start."""
+    """A stretch of constant demand acceleration from time `start` until the next segment's: demand
+    p(s) = p + v s + a s^2 / 2, s the time since start; y is the joint's (lagged) angle at start."""
     start: float
-    duration: float
     p: float
     v: float
     a: float
@@ -82,7 +81,7 @@ class ProfileAxis:
     """One joint under profile position control, in the controller's (encoder) frame."""
 
     def __init__(self, position, time=0.0):
-        self._segments = [_Segment(time, math.inf, position, 0.0, 0.0, position)]
+        self._segments = [_Segment(time, position, 0.0, 0.0, position)]
         self.target = position
 
     def plan(self, time, target, speed, acceleration):
@@ -92,10 +91,10 @@ class ProfileAxis:
         p, v, y = segment.demand(s), segment.demand_velocity(s), segment.actual(s)
         segments = []
         for duration, a in trapezoid(p, v, target, speed, acceleration):
-            segments.append(_Segment(time, duration, p, v, a, y))
+            segments.append(_Segment(time, p, v, a, y))
             p, v, y = segments[-1].demand(duration), v + a * duration, segments[-1].actual(duration)
             time += duration
-        segments.append(_Segment(time, math.inf, target, 0.0, 0.0, y))
+        segments.append(_Segment(time, target, 0.0, 0.0, y))
         return segments
 
     def adopt(self, segments):
@@ -137,13 +136,19 @@ class JointProfiles:
         speeds = [joint.max_speed_rad_s for joint in self.joints] if speeds is None \
             else self._per_joint(speeds, "max_speeds_rad_s")
         plans = []
-        for joint, axis, target, speed in zip(self.joints, self._axes, targets, speeds):
+        for joint, axis, target, speed, offset in zip(self.joints, self._axes, targets, speeds, self.offsets):
             if not 0 < speed <= joint.max_speed_rad_s:
                 raise ValueError(f"{joint.name}: profile speed {speed} rad/s must be in (0, "
                                  f"{joint.max_speed_rad_s}] (max_speed_rad_s)")
             if not joint.lower_rad <= target <= joint.upper_rad:
                 raise JointLimitError(f"{joint.name}: target {target:.6g} rad is outside the joint limits "
                                       f"[{joint.lower_rad}, {joint.upper_rad}]")
+            # The hardware's range is in the true frame: before homing, a target inside the limits may
+            # still drive the joint into its end stop by the hidden offset (Sec. 5.1.1).
+            if not joint.lower_rad <= target + offset <= joint.upper_rad:
+                raise JointLimitError(f"{joint.name}: target {target:.6g} rad would drive the joint to "
+                                      f"{target + offset:.6g} rad, past its end stop; before homing, keep "
+                                      f"targets inside the exploratory joint space")
             plans.append(axis.plan(time, target, speed, joint.max_accel_rad_s2))
         for axis, plan in zip(self._axes, plans):
             axis.adopt(plan)

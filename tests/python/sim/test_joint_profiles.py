@@ -90,12 +90,18 @@ def test_a_target_outside_the_limits_is_refused_and_nothing_moves(profiles, desc
     np.testing.assert_array_equal(profiles.measured(2.0), before)
 
 
-def test_limits_apply_in_the_encoders_frame_blind_to_the_offset(profiles, description):
+def test_a_target_inside_the_limits_that_the_hidden_offset_pushes_past_the_end_stop_is_refused(profiles,
+                                                                                                 description):
     joint = description.joints[-1]                  # wrist_deviation, offset +0.05: true = encoder + 0.05
+    before = profiles.measured(0.0).copy()
     targets = profiles.targets().copy()
     targets[-1] = joint.upper_rad                   # inside the limits as the robot sees them
+    with pytest.raises(JointLimitError, match=r"wrist_deviation: .* past its end stop"):
+        profiles.command(0.0, targets)
+    np.testing.assert_array_equal(profiles.measured(2.0), before)
+    targets[-1] = joint.upper_rad - 0.05            # exactly at the end stop in the true frame
     profiles.command(0.0, targets)
-    assert profiles.true(5.0)[-1] == pytest.approx(joint.upper_rad + 0.05, abs=1e-12)
+    assert profiles.true(5.0)[-1] == pytest.approx(joint.upper_rad, abs=1e-12)
 
 
 def test_speeds_above_the_joints_maximum_are_refused(profiles):
