@@ -10,28 +10,11 @@ import json
 import socket
 import statistics
 import subprocess
-import sys
 import time
 
 from amb_harness.paths import BUILD
 
 DESCRIPTION = "CANopen master cycle, 9 EPOS nodes at 100 Hz: CPU time, bus load, allocations vs python-canopen"
-
-# The peer and what it needs, pinned; installed into the running interpreter's environment when missing.
-PYTHON_CANOPEN_PINS = ["canopen==2.4.1", "python-can==4.6.1", "wrapt==1.17.2"]
-
-
-def ensure_python_canopen():
-    """Imports python-canopen, installing the pinned versions first when it is missing; returns the module."""
-    try:
-        import canopen  # noqa: F401
-    except ImportError:
-        print(f"amb: installing the peer {' '.join(PYTHON_CANOPEN_PINS)}", file=sys.stderr)
-        subprocess.run([sys.executable, "-m", "pip", "install", "--disable-pip-version-check", "-q",
-                        *PYTHON_CANOPEN_PINS], check=True, stdout=sys.stderr)
-    import canopen
-    return canopen
-
 
 def ours(runs, cycles):
     program = BUILD / "tests" / "cpp" / "firmware_host" / "bench_canopen_cycle"
@@ -41,7 +24,8 @@ def ours(runs, cycles):
 
 def python_canopen_cycle_us(runs, cycles, nodes=9):
     """CPU time of one python-canopen master cycle: SYNC, RPDO1 to each node, the nodes' TPDO1 decoded."""
-    canopen = ensure_python_canopen()
+    import canopen  # the peer, pinned in setup/requirements.txt (the interop tests need it too)
+
     import can
     from amb_harness.evals.canopen import SocketPairBus, epos_object_dictionary
     master_end, node_end = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)

@@ -300,8 +300,8 @@ def run_fault_tests():
 
 
 def measure(options):
-    from amb_harness.benches.canopen import ensure_python_canopen
-    canopen = ensure_python_canopen()
+    import canopen
+
     matched, differences = compare_with_wireshark(decode_with_amb_host(), parse_wireshark())
     drives = python_canopen_drives_simulated_epos(canopen)
     driven = our_master_drives_local_node(canopen)

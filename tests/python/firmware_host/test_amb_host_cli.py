@@ -62,3 +62,16 @@ def test_usage_errors_exit_with_2(amb_host, args):
     result = run(amb_host, *args)
     assert result.returncode == 2
     assert result.stderr
+
+
+@pytest.mark.parametrize("args", [["can"], ["can", "probe", "--fd", "3"], ["can", "sim-epos"], ["can", "decode"]])
+def test_can_usage_errors_exit_with_2(amb_host, args):
+    result = run(amb_host, *args)
+    assert result.returncode == 2
+    assert "usage: amb-host can" in result.stderr
+
+
+def test_can_decode_names_a_missing_file(amb_host, tmp_path):
+    result = run(amb_host, "can", "decode", tmp_path / "absent.pcapng")
+    assert result.returncode == 1
+    assert "absent.pcapng: cannot be read" in result.stderr

@@ -7,11 +7,8 @@ from amb_harness.evals import canopen as canopen_eval
 
 @pytest.fixture(scope="module")
 def python_canopen():
-    from amb_harness.benches.canopen import ensure_python_canopen
-    try:
-        return ensure_python_canopen()
-    except Exception as error:  # no network, no pip: the peer cannot be had
-        pytest.skip(f"python-canopen is not installed and could not be installed: {error}")
+    import canopen  # pinned in setup/requirements.txt
+    return canopen
 
 
 @pytest.fixture(scope="module")
