@@ -1,13 +1,23 @@
 """The meson build in build/: configured once, brought up to date before every command that needs it."""
+import os
 import subprocess
 import sys
+from pathlib import Path
 
 from amb_harness.paths import BUILD, ROOT
 
 
+def build_environment():
+    """This interpreter's bin folder first on PATH, so meson and ninja are always the pinned ones from .venv
+    (a build configured with one ninja and regenerated with another rebuilds everything)."""
+    env = dict(os.environ)
+    env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
+    return env
+
+
 def run(command, **kwargs):
     """Runs a command with its output on standard error; raises SystemExit with its code on failure."""
-    result = subprocess.run(command, stdout=sys.stderr, **kwargs)
+    result = subprocess.run(command, stdout=sys.stderr, env=build_environment(), **kwargs)
     if result.returncode != 0:
         raise SystemExit(f"amb: '{' '.join(map(str, command))}' failed with exit code {result.returncode}")
 

@@ -2,7 +2,7 @@
 import subprocess
 import sys
 
-from amb_harness.build import ensure_built
+from amb_harness.build import build_environment, ensure_built
 from amb_harness.paths import BUILD, ROOT
 
 HELP = "build everything, run the C++ unit tests (GoogleTest via meson test) and pytest"
@@ -20,13 +20,13 @@ def run(args):
     if not args.python_only:
         print("amb: C++ unit tests (meson test)", file=sys.stderr)
         code = subprocess.run([sys.executable, "-m", "mesonbuild.mesonmain", "test", "-C", str(BUILD),
-                               "--print-errorlogs", "--num-processes", "2"]).returncode
+                               "--print-errorlogs", "--num-processes", "2"], env=build_environment()).returncode
         if code:
             failed.append("C++ unit tests")
     if not args.cpp_only:
         print("amb: Python tests (pytest)", file=sys.stderr)
         code = subprocess.run([sys.executable, "-m", "pytest", str(ROOT / "tests" / "python"), *args.pytest_args],
-                              cwd=ROOT).returncode
+                              cwd=ROOT, env=build_environment()).returncode
         if code:
             failed.append("pytest")
     if failed:
