@@ -1,9 +1,11 @@
-// cloud.cpp: Python face of the depth-to-cloud component (Sec. 4.2.3).
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
+// cloud.cpp: Python face of the depth-to-cloud component and the hand box (Sec. 4.2.3).
+#include "cloud.hpp"
 
-#include "aligned_memory.hpp"
-#include "amb/amb.h"
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "arrays.hpp"
 #include "status.hpp"
 
 namespace py = pybind11;
@@ -11,54 +13,63 @@ namespace py = pybind11;
 namespace amb::py {
 namespace {
 
-class PyDepthCloud {
-public:
-    PyDepthCloud(int max_points, const amb_intrinsics &camera, double min_depth_m, double max_depth_m)
-        : config_{max_points, camera, min_depth_m, max_depth_m},
-          memory_(checked_bytes(config_)) {
-        check(amb_cloud_init(memory_.data(), memory_.size(), &config_, &cloud_), "amb_cloud_init");
-    }
+std::size_t checked_bytes(const amb_cloud_config &config) {
+    char why[AMB_ERROR_TEXT_BYTES];
+    check(amb_cloud_check_config(&config, why, sizeof why), why);
+    return amb_cloud_bytes_required(&config);
+}
 
-    // depth: uint16 (height, width) millimetres; returns the number of points.
-    int from_depth(::py::array_t<uint16_t, ::py::array::c_style> depth) {
-        if (depth.ndim() != 2) throw ::py::value_error("depth must be a 2-D uint16 array");
-        amb_depth_image image{depth.data(), static_cast<int32_t>(depth.shape(1)),
-                              static_cast<int32_t>(depth.shape(0)), static_cast<int32_t>(depth.shape(1))};
-        int status;
-        {
-            ::py::gil_scoped_release release;
-            status = amb_cloud_from_depth(cloud_, &image);
-        }
-        check(status, amb_cloud_last_error(cloud_));
-        return amb_cloud_size(cloud_);
-    }
+amb_depth_image depth_view(const ::py::array_t<uint16_t, ::py::array::c_style> &depth) {
+    if (depth.ndim() != 2) throw ::py::value_error("depth must be a 2-D uint16 array");
+    return {depth.data(), static_cast<int32_t>(depth.shape(1)), static_cast<int32_t>(depth.shape(0)),
+            static_cast<int32_t>(depth.shape(1))};
+}
 
-    // The points of the last frame, (n, 3) float32, a view of the component's memory (no copy).
-    ::py::array points(::py::object self) const {
-        return ::py::array_t<float>({static_cast<::py::ssize_t>(amb_cloud_size(cloud_)), ::py::ssize_t{3}},
-                                    amb_cloud_points(cloud_), self);
-    }
-
-    ::py::array pixels(::py::object self) const {
-        return ::py::array_t<int32_t>({static_cast<::py::ssize_t>(amb_cloud_size(cloud_))}, amb_cloud_pixels(cloud_),
-                                      self);
-    }
-
-    std::size_t memory_bytes() const { return memory_.size(); }
-
-private:
-    static std::size_t checked_bytes(const amb_cloud_config &config) {
-        char why[AMB_ERROR_TEXT_BYTES];
-        check(amb_cloud_check_config(&config, why, sizeof why), why);
-        return amb_cloud_bytes_required(&config);
-    }
-
-    amb_cloud_config config_;
-    AlignedMemory memory_;
-    amb_cloud *cloud_ = nullptr;
-};
+amb_cloud_box box_in(const DoubleArray &T_cam_box, const DoubleArray &half_size_m) {
+    amb_cloud_box box{};
+    const auto t = transform_in(T_cam_box, "T_cam_box");
+    std::copy(t.begin(), t.end(), box.T_cam_box);
+    const auto half = vector_in(half_size_m, 3, "half_size_m");
+    std::copy(half.begin(), half.end(), box.half_size_m);
+    return box;
+}
 
 }  // namespace
+
+PyDepthCloud::PyDepthCloud(const amb_cloud_config &config) : config_(config), memory_(checked_bytes(config_)) {
+    check(amb_cloud_init(memory_.data(), memory_.size(), &config_, &cloud_), "amb_cloud_init");
+}
+
+int PyDepthCloud::from_frame(const ::py::array_t<uint16_t, ::py::array::c_style> &depth, const ::py::object &rgb,
+                             const ::py::object &box) {
+    const amb_depth_image image = depth_view(depth);
+    ::py::array_t<uint8_t, ::py::array::c_style> colour;
+    amb_rgb_image colour_view{};
+    if (!rgb.is_none()) {
+        colour = rgb.cast<::py::array_t<uint8_t, ::py::array::c_style>>();
+        if (colour.ndim() != 3 || colour.shape(2) != 3) throw ::py::value_error("rgb must be a (height, width, 3) uint8 array");
+        colour_view = {colour.data(), static_cast<int32_t>(colour.shape(1)), static_cast<int32_t>(colour.shape(0)),
+                       static_cast<int32_t>(3 * colour.shape(1))};
+    }
+    amb_cloud_box box_value{};
+    if (!box.is_none()) box_value = box.cast<amb_cloud_box>();
+    int status;
+    {
+        ::py::gil_scoped_release release;
+        status = amb_cloud_from_frame(cloud_, &image, rgb.is_none() ? nullptr : &colour_view,
+                                      box.is_none() ? nullptr : &box_value);
+    }
+    check(status, amb_cloud_last_error(cloud_));
+    return amb_cloud_size(cloud_);
+}
+
+double PyDepthCloud::depth_quantile(const ::py::array_t<uint16_t, ::py::array::c_style> &depth, const amb_pixel_rect &rect,
+                                    double fraction) {
+    const amb_depth_image image = depth_view(depth);
+    double depth_m = 0;
+    check(amb_cloud_depth_quantile(cloud_, &image, &rect, fraction, &depth_m), amb_cloud_last_error(cloud_));
+    return depth_m;
+}
 
 void bind_cloud(::py::module_ &m) {
     ::py::class_<amb_intrinsics>(m, "Intrinsics", "pinhole intrinsics in pixels")
@@ -74,12 +85,61 @@ void bind_cloud(::py::module_ &m) {
         .def_readwrite("width", &amb_intrinsics::width)
         .def_readwrite("height", &amb_intrinsics::height);
 
-    ::py::class_<PyDepthCloud>(m, "DepthCloud", "back-projection of a depth image into a fixed-capacity cloud")
-        .def(::py::init<int, const amb_intrinsics &, double, double>(), ::py::arg("max_points"),
-             ::py::arg("camera"), ::py::arg("min_depth_m") = 0.4, ::py::arg("max_depth_m") = 4.0)
-        .def("from_depth", &PyDepthCloud::from_depth, ::py::arg("depth_mm"))
-        .def_property_readonly("points", [](::py::object self) { return self.cast<const PyDepthCloud &>().points(self); })
-        .def_property_readonly("pixels", [](::py::object self) { return self.cast<const PyDepthCloud &>().pixels(self); })
+    ::py::class_<amb_pixel_rect>(m, "PixelRect", "a rectangle of pixels, bounds included")
+        .def(::py::init([](int u_min, int v_min, int u_max, int v_max) { return amb_pixel_rect{u_min, v_min, u_max, v_max}; }),
+             ::py::arg("u_min"), ::py::arg("v_min"), ::py::arg("u_max"), ::py::arg("v_max"))
+        .def_readwrite("u_min", &amb_pixel_rect::u_min)
+        .def_readwrite("v_min", &amb_pixel_rect::v_min)
+        .def_readwrite("u_max", &amb_pixel_rect::u_max)
+        .def_readwrite("v_max", &amb_pixel_rect::v_max);
+
+    ::py::class_<amb_cloud_box>(m, "CloudBox", "the 3D box that keeps the hand's points (Sec. 4.2.3)")
+        .def(::py::init(&box_in), ::py::arg("T_cam_box"), ::py::arg("half_size_m"))
+        .def_property_readonly("T_cam_box", [](const amb_cloud_box &b) { return transform_out(b.T_cam_box); })
+        .def_property_readonly("half_size_m", [](const amb_cloud_box &b) { return vector_out(b.half_size_m, 3); })
+        .def("moved", [](const amb_cloud_box &b, const DoubleArray &T_cam_box) { return box_in(T_cam_box, vector_out(b.half_size_m, 3)); },
+             ::py::arg("T_cam_box"), "the same box at another pose")
+        .def_static("from_rect",
+                    [](const amb_intrinsics &camera, const amb_pixel_rect &rect, double near_depth_m) {
+                        amb_cloud_box box{};
+                        check(amb_cloud_box_from_rect(&camera, &rect, near_depth_m, &box),
+                              "box_from_rect: the rect must lie in the image and the depth be > 0");
+                        return box;
+                    },
+                    ::py::arg("camera"), ::py::arg("rect"), ::py::arg("near_depth_m"),
+                    "the hand's box from its 2D box: depth extent no larger than the rect's diagonal");
+
+    ::py::class_<PyDepthCloud>(m, "DepthCloud", "a depth frame to a fixed-capacity, organised, oriented cloud")
+        .def(::py::init([](int max_points, const amb_intrinsics &camera, double min_depth_m, double max_depth_m,
+                           double max_depth_step_m, int erosion_radius_px, int normal_smoothing_px) {
+                 return new PyDepthCloud(amb_cloud_config{max_points, camera, min_depth_m, max_depth_m, max_depth_step_m,
+                                                          erosion_radius_px, normal_smoothing_px});
+             }),
+             ::py::arg("max_points"), ::py::arg("camera"), ::py::arg("min_depth_m") = 0.4, ::py::arg("max_depth_m") = 4.0,
+             ::py::arg("max_depth_step_m") = 0.0, ::py::arg("erosion_radius_px") = 0, ::py::arg("normal_smoothing_px") = 0)
+        .def("from_frame", &PyDepthCloud::from_frame, ::py::arg("depth_mm"), ::py::arg("rgb") = ::py::none(),
+             ::py::arg("box") = ::py::none())
+        .def("from_depth", [](PyDepthCloud &c, const ::py::array_t<uint16_t, ::py::array::c_style> &depth) {
+                 return c.from_frame(depth, ::py::none(), ::py::none());
+             }, ::py::arg("depth_mm"))
+        .def("depth_quantile", &PyDepthCloud::depth_quantile, ::py::arg("depth_mm"), ::py::arg("rect"), ::py::arg("fraction"))
+        .def_property_readonly("points", [](::py::object self) {
+            const amb_cloud *c = self.cast<const PyDepthCloud &>().handle();
+            return rows_view(amb_cloud_points(c), amb_cloud_size(c), 3, self);
+        })
+        .def_property_readonly("normals", [](::py::object self) {
+            const amb_cloud *c = self.cast<const PyDepthCloud &>().handle();
+            return rows_view(amb_cloud_normals(c), amb_cloud_size(c), 3, self);
+        })
+        .def_property_readonly("colours", [](::py::object self) {
+            const amb_cloud *c = self.cast<const PyDepthCloud &>().handle();
+            return rows_view(amb_cloud_colours(c), amb_cloud_size(c), 3, self);
+        })
+        .def_property_readonly("pixels", [](::py::object self) {
+            const amb_cloud *c = self.cast<const PyDepthCloud &>().handle();
+            return rows_view(amb_cloud_pixels(c), amb_cloud_size(c), 1, self);
+        })
+        .def_property_readonly("size", [](const PyDepthCloud &c) { return amb_cloud_size(c.handle()); })
         .def_property_readonly("memory_bytes", &PyDepthCloud::memory_bytes);
 }
 

@@ -56,8 +56,10 @@ struct Component {
 
 class PyBlockFlow {
 public:
-    PyBlockFlow(int width, int height, int radius, const std::string &kernel, const std::string &subpixel)
-        : flow_(amb_block_flow_config{width, height, radius, kernel_named(kernel), subpixel_named(subpixel)},
+    PyBlockFlow(int width, int height, int radius, const std::string &kernel, const std::string &subpixel,
+                int still_margin, bool normalise_brightness)
+        : flow_(amb_block_flow_config{width, height, radius, kernel_named(kernel), subpixel_named(subpixel), still_margin,
+                                      normalise_brightness ? 1 : 0},
                 amb_block_flow_check_config, amb_block_flow_bytes_required, amb_block_flow_init) {}
 
     void push(const GreyArray &frame) {
@@ -99,8 +101,9 @@ private:
 
 class PyWaveDetector {
 public:
-    PyWaveDetector(int blocks_x, int blocks_y, int max_frames, int max_delays, double lambda_hand, int block_size_px)
-        : wave_(amb_wave_config{blocks_x, blocks_y, block_size_px, max_frames, max_delays, lambda_hand},
+    PyWaveDetector(int blocks_x, int blocks_y, int max_frames, int max_delays, double lambda_hand, int block_size_px,
+                   int smoothing_frames)
+        : wave_(amb_wave_config{blocks_x, blocks_y, block_size_px, max_frames, max_delays, lambda_hand, smoothing_frames},
                 amb_wave_check_config, amb_wave_bytes_required, amb_wave_init) {}
 
     void begin() { amb_wave_begin(wave_.handle); }
@@ -217,8 +220,9 @@ void bind_flow(::py::module_ &m) {
     }, ::py::arg("rgb"), "BT.601 luma of an RGB888 image");
 
     ::py::class_<PyBlockFlow>(m, "BlockFlow", "block-matching optical flow of 8x8 blocks by SAD full search")
-        .def(::py::init<int, int, int, const std::string &, const std::string &>(), ::py::arg("width"), ::py::arg("height"),
-             ::py::arg("radius") = 8, ::py::arg("kernel") = "auto", ::py::arg("subpixel") = "none")
+        .def(::py::init<int, int, int, const std::string &, const std::string &, int, bool>(), ::py::arg("width"),
+             ::py::arg("height"), ::py::arg("radius") = 8, ::py::arg("kernel") = "auto", ::py::arg("subpixel") = "none",
+             ::py::arg("still_margin") = 0, ::py::arg("normalise_brightness") = false)
         .def("push", &PyBlockFlow::push, ::py::arg("frame"), "the next grey frame; motion from the second on")
         .def("restart", &PyBlockFlow::restart)
         .def_property_readonly("has_motion", &PyBlockFlow::has_motion)
@@ -229,9 +233,9 @@ void bind_flow(::py::module_ &m) {
                                "(blocks_y, blocks_x) records dx, dy, search_dx, search_dy, sad; a view");
 
     ::py::class_<PyWaveDetector>(m, "WaveDetector", "NCC of block motion with the delayed wave (Eq. 4.1-4.5)")
-        .def(::py::init<int, int, int, int, double, int>(), ::py::arg("blocks_x"), ::py::arg("blocks_y"),
+        .def(::py::init<int, int, int, int, double, int, int>(), ::py::arg("blocks_x"), ::py::arg("blocks_y"),
              ::py::arg("max_frames"), ::py::arg("max_delays") = 64, ::py::arg("lambda_hand") = 0.52,
-             ::py::arg("block_size_px") = AMB_FLOW_BLOCK_SIZE)
+             ::py::arg("block_size_px") = AMB_FLOW_BLOCK_SIZE, ::py::arg("smoothing_frames") = 0)
         .def("begin", &PyWaveDetector::begin)
         .def("add_motion", &PyWaveDetector::add_motion, ::py::arg("motions"), ::py::arg("time_s"))
         .def("add_flow", &PyWaveDetector::add_flow, ::py::arg("flow"), ::py::arg("time_s"))

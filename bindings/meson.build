@@ -7,10 +7,20 @@ if py.found() and pybind11_dep.found()
     'module.cpp',
     'aligned_memory.cpp',
     'cloud.cpp',
+    'icp.cpp',
+    'surfel.cpp',
+    'registration.cpp',
+    'hand_tracker.cpp',
     'kinematics.cpp',
     'identify_kinematics.cpp',
     'flow.cpp',
-    dependencies: [libcore_dep, host_behaviours_dep, pybind11_dep, py.dependency()],
+    'optim.cpp',
+    'box.cpp',
+    'box_exploration.cpp',
+    'host.cpp',
+    'epos.cpp',
+    dependencies: [libcore_dep, host_behaviours_dep, pybind11_dep, py.dependency(), host_registration_dep] +
+      host_box_bindings_deps,
     override_options: ['cpp_rtti=true'],
     install: true)
 endif

@@ -8,9 +8,18 @@ namespace py = pybind11;
 
 namespace amb::py {
 void bind_cloud(::py::module_ &m);
+void bind_icp(::py::module_ &m);
+void bind_surfel(::py::module_ &m);
+void bind_registration(::py::module_ &m);
+void bind_hand_tracker(::py::module_ &m);
 void bind_kinematics(::py::module_ &m);
 void bind_identify_kinematics(::py::module_ &m);
 void bind_flow(::py::module_ &m);
+void bind_host(::py::module_ &m);
+void bind_epos(::py::module_ &m);
+void bind_optim(::py::module_ &m);
+void bind_box(::py::module_ &m);
+void bind_box_exploration(::py::module_ &m);
 }
 
 PYBIND11_MODULE(amb_core, m) {
@@ -35,7 +44,16 @@ PYBIND11_MODULE(amb_core, m) {
     });
 
     amb::py::bind_cloud(m);
+    amb::py::bind_icp(m);
+    amb::py::bind_surfel(m);
+    amb::py::bind_registration(m);
+    amb::py::bind_hand_tracker(m);
     amb::py::bind_kinematics(m);
     amb::py::bind_identify_kinematics(m);
     amb::py::bind_flow(m);
+    amb::py::bind_host(m);
+    amb::py::bind_epos(m);
+    amb::py::bind_optim(m);
+    amb::py::bind_box(m);
+    amb::py::bind_box_exploration(m);
 }

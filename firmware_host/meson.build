@@ -31,8 +31,11 @@ host_sources = files(
   'canopen/402/profile_motion.cpp',
   'epos/epos_robot.cpp',
   'epos/frame_outbox.cpp',
+  'epos/joint_model_motors.cpp',
+  'epos/profile_motor.cpp',
   'epos/safety_layer.cpp',
   'epos/simulated_epos.cpp',
+  'epos/simulated_epos_robot.cpp',
   'epos/simulated_network.cpp',
 )
 
@@ -50,6 +53,8 @@ host_app_deps = []
 # ---- folders of other areas (keep this line and add yours below it) ----
 subdir('openni2')
 subdir('models')
+subdir('registration')
 subdir('behaviours')
+subdir('box')
 
 subdir('app')

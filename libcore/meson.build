@@ -41,6 +41,21 @@ libcore_sources = files(
   'src/flow/subpixel.cpp',
   'src/flow/template_tracker.cpp',
   'src/flow/wave_detector.cpp',
+  'src/optim/c_api.cpp',
+  'src/optim/direct_hull.cpp',
+  'src/optim/direct_l.cpp',
+  'src/box/box_fit.cpp',
+  'src/box/box_hinges.cpp',
+  'src/box/box_model.cpp',
+  'src/box/box_tracker.cpp',
+  'src/box/c_api.cpp',
+  'src/box/colour_fit.cpp',
+  'src/box/colour_histogram.cpp',
+  'src/box/edge_fit.cpp',
+  'src/box/image_pyramid.cpp',
+  'src/box/initial_search.cpp',
+  'src/box/polygon.cpp',
+  'src/box/se3.cpp',
 )
 
 # C++ users (firmware_host, bindings, tests) link the static archive and use the C++ headers.

@@ -21,9 +21,33 @@ if gtest_dep.found()
     'cpp/libcore/cloud/test_depth_smoothing.cpp',
     'cpp/libcore/icp/test_icp_steps.cpp',
     'cpp/libcore/icp/test_projective_icp.cpp',
+    'cpp/libcore/surfel/test_hand_model_pipeline.cpp',
+    'cpp/libcore/surfel/test_surfel_model.cpp',
     include_directories: include_directories('cpp/libcore/cloud'),
     dependencies: [libcore_dep, gtest_dep, allocation_counter_dep])
   test('libcore_hand_model', hand_model_tests, protocol: 'gtest', timeout: 300)
+  # firmware_host/registration: kd-tree ICP and PLY files.
+  registration_tests = executable('registration_tests',
+    'cpp/libcore/cloud/synthetic_depth.cpp',
+    'cpp/registration/test_registration.cpp',
+    include_directories: include_directories('cpp/libcore/cloud'),
+    dependencies: [host_registration_dep, libcore_dep, gtest_dep])
+  test('registration', registration_tests, protocol: 'gtest', timeout: 300)
+
+  # firmware_host/behaviours: BuildHandModel and TrackHand over a fake robot and camera.
+  hand_behaviour_tests = executable('hand_model_behaviour_tests',
+    'cpp/libcore/cloud/synthetic_depth.cpp',
+    'cpp/behaviours/test_build_hand_model.cpp',
+    include_directories: include_directories('cpp/libcore/cloud'),
+    dependencies: [host_behaviours_dep, libcore_dep, gtest_dep])
+  test('hand_model_behaviours', hand_behaviour_tests, protocol: 'gtest', timeout: 300)
+
+  # Run by amb bench icp: counts the allocations of tracking and merging the bench's frames.
+  executable('libcore_icp_allocations',
+    'cpp/libcore/cloud/synthetic_depth.cpp',
+    'cpp/libcore/icp/icp_allocations.cpp',
+    include_directories: include_directories('cpp/libcore/cloud'),
+    dependencies: [libcore_dep, host_behaviours_dep, allocation_counter_dep])
 
   # Sec. 4.2.4: screws, joint axes from sweeps, the zero-reference chain, DH and inverse kinematics.
   kinematics_tests = executable('libcore_kinematics_tests',
@@ -49,4 +73,8 @@ if gtest_dep.found()
   subdir('cpp/firmware_host')
   subdir('cpp/firmware_host/openni2')
   subdir('cpp/libcore/flow')
+  subdir('cpp/libcore/optim')
+  subdir('cpp/libcore/box')
+  subdir('cpp/firmware_host/box')
+  subdir('cpp/behaviours/hand_finding')
 endif

@@ -239,7 +239,7 @@ int run_can(int argc, char **argv) {
         }
         if (argc % 2 != 0 || fd < 0) return std::fputs(usage, stderr), exit_usage;
         if (!std::strcmp(argv[1], "sim-epos")) return sim_epos(fd, robot, nodes);
-        if (node < 1 || node > 127) return std::fputs("amb-host can probe: --node must be 1..127\n", stderr), exit_usage;
+        if (node < 1 || node > 127) return std::fprintf(stderr, "amb-host can probe: --node must be 1..127\n%s", usage), exit_usage;
         return probe(fd, node);
     }
     std::fputs(usage, stderr);

@@ -1,4 +1,10 @@
 // commands.hpp: the subcommands of amb-host. Each is one function in its own file, listed in main.cpp.
+//
+// A command runs in one thread. One that drives the joints over a real bus owns its EposRobot and serves
+// it: the CANopen master cycle runs only inside EposRobot's calls (epos/epos_robot.hpp), so the command
+// calls into the robot at least once per SYNC period (10 ms) and waits for anything else, such as a
+// camera frame, in slices between EposRobot::run_until() calls. A command that stalls longer gets a
+// safe halt with its reason at the robot's next call, never motion outside the limits.
 #pragma once
 
 namespace amb::host::app {

@@ -18,6 +18,16 @@
 // The master runs on a BusClock. Every call first catches up with the bus (service()); the blocking
 // calls (start, recover, wait_until_settled) wait on the clock, so with a SimulatedNetwork as the clock
 // they run in simulated time. After start() a cycle allocates no memory.
+//
+// Who runs the cycle: the caller. EposRobot has no thread; its master cycle (SYNC, set-points, TPDOs,
+// watchdogs) runs inside its calls, in the caller's thread, one thread at a time. A program driving the
+// robot calls into it at least once per SYNC period: its blocking calls serve the bus while they wait,
+// and wherever the program waits for something else (a camera frame) it waits in short slices between
+// run_until() calls (grab with a zero timeout, run_until the next SYNC, again). Left unserved, SYNCs and
+// hand-overs are late; the drives carry on to the set-point they have (always inside the limits), and
+// the next call finds the positions stale and halts every joint with the reason. One thread and one
+// clock keep the same code exactly repeatable in simulated time, in the tests and the harness's
+// simulated robot (whose camera waits for frames with run_until).
 #pragma once
 
 #include <cstdint>

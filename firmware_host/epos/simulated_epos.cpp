@@ -25,16 +25,17 @@ constexpr std::uint16_t od_controlword = 0x6040, od_statusword = 0x6041, od_mode
 
 void SimulatedEpos::init(const SimulatedEposConfig &config, double now_s) {
     config_ = config;
-    motion_ = {};
-    motion_.position = config.true_position_ticks;
+    own_motor_ = ProfileMotor(config.true_position_ticks, now_s);
+    motor().advance_to(now_s);
     silent_ = false;
     sdo_delay_s_ = 0.0;
     refused_index_ = 0;
     nmt_ = NmtState::boot_up;
-    last_process_s_ = now_s;
     next_heartbeat_s_ = 1e300;
-    zero_ticks_ = motion_.position;
-    target_ticks_ = motion_.position;
+    // The own motor's encoder reads zero at power-on; an outside motor's positions are already the
+    // encoder's count since power-on (the joint model knows where that zero is).
+    zero_ticks_ = config.motor ? 0.0 : motor().position_ticks();
+    target_ticks_ = motor().position_ticks();
     build_object_dictionary();
     state_ = c402::DriveState::not_ready_to_switch_on;
 }
@@ -116,7 +117,7 @@ std::uint32_t SimulatedEpos::check_pdo_mapping(void *self_pointer, const OdEntry
 }
 
 std::int32_t SimulatedEpos::position_actual() const {
-    return static_cast<std::int32_t>(std::lround(motion_.position - zero_ticks_));
+    return static_cast<std::int32_t>(std::lround(motor().position_ticks() - zero_ticks_));
 }
 
 std::uint16_t SimulatedEpos::statusword() const {
@@ -131,14 +132,16 @@ void SimulatedEpos::send(const can::CanFrame &frame, double now_s, FrameOutbox &
     if (!silent_) out.push(frame, now_s + config_.response_time_s + extra_delay_s);
 }
 
-void SimulatedEpos::boot(double now_s, FrameOutbox &out, bool reset_application) {
-    if (reset_application) {
+void SimulatedEpos::boot(double now_s, FrameOutbox &out, Reset reset) {
+    if (reset != Reset::communication) {
         build_object_dictionary();
         state_ = c402::DriveState::switch_on_disabled;  // after the automatic transitions 0 and 1
         moving_ = false;
-        motion_.velocity = 0.0;
-        zero_ticks_ = motion_.position;  // incremental encoder: counting restarts from zero
-        target_ticks_ = motion_.position;
+        motor().hold();
+        // Incremental encoder: after a reset counting restarts from zero where the motor is (at power-on
+        // the zero is where init() put it).
+        if (reset == Reset::application) zero_ticks_ = motor().position_ticks();
+        target_ticks_ = motor().position_ticks();
         target_reached_ = true, set_point_acknowledged_ = false, following_error_ = false;
         last_controlword_ = 0;
     } else {
@@ -156,7 +159,7 @@ void SimulatedEpos::boot(double now_s, FrameOutbox &out, bool reset_application)
     send(can::make_frame(cob_heartbeat + config_.node, {0x00}), now_s, out);  // boot-up
 }
 
-void SimulatedEpos::reboot(double now_s, FrameOutbox &out) { boot(now_s, out, true); }
+void SimulatedEpos::reboot(double now_s, FrameOutbox &out) { boot(now_s, out, Reset::application); }
 
 void SimulatedEpos::on_nmt(const can::CanFrame &f, double now_s, FrameOutbox &out) {
     if (f.len != 2 || (f.data[1] != 0 && f.data[1] != config_.node)) return;
@@ -164,8 +167,8 @@ void SimulatedEpos::on_nmt(const can::CanFrame &f, double now_s, FrameOutbox &ou
     case NmtCommand::start: nmt_ = NmtState::operational; break;
     case NmtCommand::stop: nmt_ = NmtState::stopped; break;
     case NmtCommand::enter_pre_operational: nmt_ = NmtState::pre_operational; break;
-    case NmtCommand::reset_node: boot(now_s, out, true); break;
-    case NmtCommand::reset_communication: boot(now_s, out, false); break;
+    case NmtCommand::reset_node: boot(now_s, out, Reset::application); break;
+    case NmtCommand::reset_communication: boot(now_s, out, Reset::communication); break;
     }
 }
 
@@ -234,7 +237,7 @@ void SimulatedEpos::on_frame(const can::CanFrame &f, double now_s, FrameOutbox &
 void SimulatedEpos::enter_fault(std::uint16_t error_code, double now_s, FrameOutbox &out) {
     state_ = c402::DriveState::fault;
     moving_ = false;
-    motion_.velocity = 0.0;
+    motor().hold();
     od_.set(od_error_code, 0, error_code);
     od_.set(od_error_register, 0, 0x01 | ((error_code >> 12) == 2 ? 0x02 : 0) | ((error_code >> 12) == 3 ? 0x04 : 0));
     Emergency e;
@@ -278,33 +281,32 @@ void SimulatedEpos::apply_controlword(double now_s, FrameOutbox &out) {
 }
 
 void SimulatedEpos::process(double now_s, FrameOutbox &out) {
-    const double dt = now_s - last_process_s_;
-    last_process_s_ = now_s;
+    motor().advance_to(now_s);
     if (nmt_ == NmtState::boot_up) {
-        boot(now_s, out, true);  // power-on: initialisation ends with the boot-up message
+        boot(now_s, out, Reset::power_on);  // initialisation ends with the boot-up message
         return;
     }
     od_.set(od_mode_display, 0, od_.get(od_mode, 0));
     apply_controlword(now_s, out);
-    if (dt > 0) {
-        const double v = od_.get(od_profile_velocity, 0) * ticks_per_s_per_rpm();
-        const double a = od_.get(od_profile_acceleration, 0) * ticks_per_s_per_rpm();
-        const double d = od_.get(od_profile_deceleration, 0) * ticks_per_s_per_rpm();
-        const double q = od_.get(od_quick_stop_deceleration, 0) * ticks_per_s_per_rpm();
-        const bool halted = od_.get(od_controlword, 0) & c402::cw_halt;
-        if (state_ == c402::DriveState::operation_enabled && moving_ && !halted) {
-            if (motion_.step_towards(target_ticks_, v, a, d, dt)) moving_ = false;
-        } else if (state_ == c402::DriveState::operation_enabled || state_ == c402::DriveState::quick_stop_active) {
-            motion_.step_stop(state_ == c402::DriveState::quick_stop_active ? q : d, dt);
-            if (state_ == c402::DriveState::quick_stop_active) moving_ = false;
-        } else {
-            motion_.velocity = 0.0;  // power stage off: the harmonic drive holds the joint
-            moving_ = false;
-        }
-        const double window = od_.get(0x6067, 0);
-        target_reached_ = !moving_ && motion_.velocity == 0.0 &&
-                          (std::fabs(target_ticks_ - motion_.position) <= window || state_ != c402::DriveState::operation_enabled);
+    const bool enabled = state_ == c402::DriveState::operation_enabled;
+    const bool halted = od_.get(od_controlword, 0) & c402::cw_halt;
+    if (enabled && moving_ && !halted) {
+        motor().move_to(target_ticks_, od_.get(od_profile_velocity, 0) * ticks_per_s_per_rpm(),
+                        od_.get(od_profile_acceleration, 0) * ticks_per_s_per_rpm(),
+                        od_.get(od_profile_deceleration, 0) * ticks_per_s_per_rpm());
+        if (motor().at_rest()) moving_ = false;
+    } else if (enabled && moving_) {
+        motor().brake(od_.get(od_profile_deceleration, 0) * ticks_per_s_per_rpm());  // halt: resumes when bit 8 falls
+    } else if (state_ == c402::DriveState::quick_stop_active) {
+        motor().brake(od_.get(od_quick_stop_deceleration, 0) * ticks_per_s_per_rpm());
+        moving_ = false;
+    } else if (!enabled) {
+        motor().hold();  // power stage off: the harmonic drive holds the joint
+        moving_ = false;
     }
+    const double window = od_.get(0x6067, 0);
+    target_reached_ = !moving_ && motor().at_rest() &&
+                      (std::fabs(target_ticks_ - motor().position_ticks()) <= window || !enabled);
     od_.set(od_statusword, 0, statusword());
     od_.set(od_position_actual, 0, static_cast<std::uint32_t>(position_actual()));
     const double period = od_.get(0x1017, 0) * 1e-3;

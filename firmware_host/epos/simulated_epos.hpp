@@ -1,6 +1,6 @@
 // simulated_epos.hpp: a Maxon EPOS as the bus sees it, for tests and the simulated robot: a CiA 301
 // slave (object dictionary, SDO server, NMT, heartbeat producer 0x1017, PDOs on SYNC, EMCY) with a
-// CiA 402 drive in profile position mode whose motor follows a trapezoidal profile.
+// CiA 402 drive in profile position mode driving a motor (simulated_motor.hpp).
 //
 // Faults can be injected the way they happen on a real bus: a drive fault with its EMCY, a following
 // error, a reboot (boot-up message, configuration and encoder count lost), silence (heartbeat loss),
@@ -8,6 +8,9 @@
 //
 // Positions are encoder ticks. The encoder is incremental: position actual (0x6064) is the motor's true
 // position minus where it was at power-on, and a reboot moves that zero to where the motor is then.
+// The motor is the drive's own trapezoidal profile (ProfileMotor) unless the configuration hands it
+// another (the joints of the harness's simulated world, through JointModelMotors), whose positions are
+// already counted from the encoder's power-on zero.
 #pragma once
 
 #include <cstdint>
@@ -17,15 +20,19 @@
 #include "canopen/301/object_dictionary.hpp"
 #include "canopen/301/sdo_server.hpp"
 #include "canopen/402/drive_state.hpp"
-#include "canopen/402/profile_motion.hpp"
 #include "epos/frame_outbox.hpp"
+#include "epos/profile_motor.hpp"
+#include "epos/simulated_motor.hpp"
 
 namespace amb::host::epos {
 
 struct SimulatedEposConfig {
     int node = 1;
     std::int64_t encoder_counts_per_rev = 2000;  // converts rpm to ticks per second
-    double true_position_ticks = 0.0;            // the motor's position at power-on
+    double true_position_ticks = 0.0;            // the own motor's position at power-on
+    // The motor behind the drive (it outlives the drive), whose positions are encoder counts since
+    // power-on; null: the drive's own ProfileMotor.
+    SimulatedMotor *motor = nullptr;
     double response_time_s = 0.0002;             // how long the node takes to answer a frame
     std::int32_t position_window_ticks = 20;     // 0x6067: target reached within this
 };
@@ -53,8 +60,8 @@ public:
 
     // ---- what the motor does (ground truth) ----------------------------------------------------
     int node() const { return config_.node; }
-    double true_position_ticks() const { return motion_.position; }
-    double velocity_ticks_s() const { return motion_.velocity; }
+    double true_position_ticks() const { return motor().position_ticks(); }
+    double velocity_ticks_s() const { return motor().velocity_ticks_s(); }
     std::int32_t position_actual() const;
     canopen::cia402::DriveState drive_state() const { return state_; }
     canopen::NmtState nmt_state() const { return nmt_; }
@@ -67,19 +74,24 @@ private:
     void on_nmt(const can::CanFrame &frame, double now_s, FrameOutbox &out);
     void on_sync(double now_s, FrameOutbox &out);
     void on_rpdo(const can::CanFrame &frame);
-    void boot(double now_s, FrameOutbox &out, bool reset_application);
+    enum class Reset { power_on, application, communication };
+    void boot(double now_s, FrameOutbox &out, Reset reset);
     void apply_controlword(double now_s, FrameOutbox &out);
     void enter_fault(std::uint16_t error_code, double now_s, FrameOutbox &out);
     static std::uint32_t check_pdo_mapping(void *self, const canopen::OdEntry &entry, std::uint32_t value);
     static std::uint32_t check_mode(void *self, const canopen::OdEntry &entry, std::uint32_t value);
     double ticks_per_s_per_rpm() const { return config_.encoder_counts_per_rev / 60.0; }
+    SimulatedMotor &motor() { return config_.motor ? *config_.motor : static_cast<SimulatedMotor &>(own_motor_); }
+    const SimulatedMotor &motor() const {
+        return config_.motor ? *config_.motor : static_cast<const SimulatedMotor &>(own_motor_);
+    }
 
     SimulatedEposConfig config_;
     canopen::ObjectDictionary od_;
     canopen::SdoServer sdo_;
     canopen::NmtState nmt_ = canopen::NmtState::boot_up;
     canopen::cia402::DriveState state_ = canopen::cia402::DriveState::not_ready_to_switch_on;
-    canopen::cia402::ProfileMotion motion_;
+    ProfileMotor own_motor_;
     double zero_ticks_ = 0.0;       // true position where the encoder read zero
     double target_ticks_ = 0.0;     // the set-point being approached (true position)
     bool moving_ = false;
@@ -87,7 +99,6 @@ private:
     bool set_point_acknowledged_ = false;
     bool following_error_ = false;
     std::uint16_t last_controlword_ = 0;
-    double last_process_s_ = 0.0;
     double next_heartbeat_s_ = 0.0;
     int sync_counter_[4] = {};
     bool silent_ = false;

@@ -1,1 +1,2 @@
-"""The arm's kinematic model on the harness side: reading the model files the onboard code writes."""
+"""The arm's kinematics on the harness side (Sec. 4.2.4, 4.3.4): reading the model files the onboard code
+writes, running IdentifyKinematics on the simulated robot, the IK test grid and the figures."""

@@ -14,28 +14,64 @@ def project(point, camera):
 
 
 def draw_model(rgb, model, camera, path):
-    """Fig. 4.10: each joint's axis as a yellow arrow from its point, the chain as white lines, the hand frame."""
+    """Fig. 4.10: on the left the camera's image with the axes in view; on the right the whole chain seen
+    from above the camera (its x-z plane, z forward up the page). Each joint's axis is a yellow arrow from
+    its point, the chain white lines from the camera through the axis points to the hand, whose frame is
+    drawn red, green, blue (x, y, z)."""
     image = Image.fromarray(rgb).convert("RGB")
-    draw = ImageDraw.Draw(image)
-    hand = model.T_cam_hand_reference
-    points = [np.asarray(j["point"]) for j in model.joints] + [hand[:3, 3]]
-    for a, b in zip(points[:-1], points[1:]):
-        if a[2] > 0.05 and b[2] > 0.05:
-            draw.line([project(a, camera), project(b, camera)], fill=WHITE, width=1)
+    side = Image.new("RGB", (image.height, image.height), (40, 40, 48))
+    canvas = Image.new("RGB", (image.width + side.width, image.height))
+    view = ImageDraw.Draw(image)
+    _draw_chain(view, model, lambda p: project(p, camera) if p[2] > 0.05 else None)
+    points = np.array(skeleton_points(model) + [model.T_cam_hand_reference[:3, 3], np.zeros(3)])
+    low, high = points[:, [0, 2]].min(axis=0) - 0.15, points[:, [0, 2]].max(axis=0) + 0.15
+    scale = (side.width - 20) / max(high - low)
+
+    def from_above(p):
+        return 10 + (p[0] - low[0]) * scale, side.height - 10 - (p[2] - low[1]) * scale
+
+    above = ImageDraw.Draw(side)
+    _draw_chain(above, model, from_above)
+    camera_pixel = from_above(np.zeros(3))
+    above.rectangle([camera_pixel[0] - 6, camera_pixel[1] - 4, camera_pixel[0] + 6, camera_pixel[1] + 4], fill=WHITE)
+    above.text((8, 6), "from above: x right, z forward", fill=WHITE)
+    canvas.paste(image, (0, 0))
+    canvas.paste(side, (image.width, 0))
+    canvas.save(path)
+
+
+def skeleton_points(model):
+    """A point on each joint's axis for drawing: the one nearest the previous joint's (the camera's origin
+    for the first), so that the chain runs through the joints rather than past the hand."""
+    previous, points = np.zeros(3), []
     for joint in model.joints:
-        start = np.asarray(joint["point"])
-        end = start + AXIS_LENGTH_M * np.asarray(joint["direction"])
-        if start[2] <= 0.05 or end[2] <= 0.05:
+        point, direction = np.asarray(joint["point"]), np.asarray(joint["direction"])
+        previous = point + ((previous - point) @ direction) * direction
+        points.append(previous)
+    return points
+
+
+def _draw_chain(draw, model, to_pixel):
+    """The chain, its axes and the hand frame through to_pixel (None: not drawable)."""
+    hand = model.T_cam_hand_reference
+    on_axes = skeleton_points(model)
+    points = [np.zeros(3)] + on_axes + [hand[:3, 3]]
+    for a, b in zip(points[:-1], points[1:]):
+        pa, pb = to_pixel(a), to_pixel(b)
+        if pa and pb:
+            draw.line([pa, pb], fill=WHITE, width=1)
+    for joint, start in zip(model.joints, on_axes):
+        p0, p1 = to_pixel(start), to_pixel(start + AXIS_LENGTH_M * np.asarray(joint["direction"]))
+        if not (p0 and p1):
             continue
-        p0, p1 = project(start, camera), project(end, camera)
         draw.line([p0, p1], fill=YELLOW, width=3)
         draw.ellipse([p1[0] - 3, p1[1] - 3, p1[0] + 3, p1[1] + 3], fill=YELLOW)
         draw.text((p1[0] + 4, p1[1] - 6), joint["name"], fill=YELLOW)
-    origin = hand[:3, 3]
+    origin = to_pixel(hand[:3, 3])
     for column, colour in zip(range(3), (RED, GREEN, BLUE)):
-        tip = origin + 0.05 * hand[:3, column]
-        draw.line([project(origin, camera), project(tip, camera)], fill=colour, width=2)
-    image.save(path)
+        tip = to_pixel(hand[:3, 3] + 0.05 * hand[:3, column])
+        if origin and tip:
+            draw.line([origin, tip], fill=colour, width=2)
 
 
 def draw_histograms(translation_m, rotation_rad, path, bins=12):

@@ -2,6 +2,8 @@
 import mujoco
 import numpy as np
 
+from amb_harness.robot_description import _is_ancestor
+
 
 def true_axes_in_camera(world, true_angles):
     """For each joint (robot order): (unit direction, point) in the camera frame at those true angles, with
@@ -24,14 +26,6 @@ def true_axes_in_camera(world, true_angles):
             model, model.jnt_bodyid[joint_id], hand)
         axes.append((-direction if moves_camera else direction, point))
     return axes
-
-
-def _is_ancestor(model, ancestor, body):
-    while body > 0:
-        if body == ancestor:
-            return True
-        body = model.body_parentid[body]
-    return ancestor == 0
 
 
 def line_distance(point, line_point, line_direction):

@@ -6,8 +6,9 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Frame:
-    """One registered Kinect frame: depth in uint16 millimetres (0: no reading), height x width, and
-    colour uint8 height x width x 3 (RGB); time in seconds of simulated time; index counts captures."""
+    """One registered Kinect frame: depth in uint16 millimetres (0: no reading; None when captured as
+    colour alone), height x width, and colour uint8 height x width x 3 (RGB); time in seconds of
+    simulated time; index counts captures."""
     depth_mm: np.ndarray
     rgb: np.ndarray
     time: float

@@ -4,18 +4,32 @@ The meshes are generated here (a rounded slab for the palm, a chain of capsules 
 the hand body of the MuJoCo model, and read back from the compiled model as the ground-truth hand mesh,
 so what is rendered and what is called the truth are the same triangles.
 
+The hand is not a plain colour: like a real robot hand (printed parts, joints, screw heads) its surface
+has texture at the scale of a few millimetres, mapped by the hand frame's x and z, so that block-matching
+optical flow (Sec. 4.2.1) sees the palm move and not only the hand's outline.
+
 Hand frame (the hand body's frame): origin at the wrist centre, z from the wrist towards the fingertips,
 y out of the palm, x across the palm towards the thumb. A robot whose MJCF gives its hand body geoms of
 its own keeps them; these meshes are added only to a hand body without geoms.
 """
+import functools
 import math
 
 import mujoco
 import numpy as np
 
+from amb_harness.sim.environment import TEXTURE_TEXELS, surface_texture
+
 CAPSULE_SEGMENTS = 12       # around the axis of a phalanx
 CAPSULE_CAP_RINGS = 3       # rings of each hemispherical end, pole excluded
 PALM_CORNER_SEGMENTS = 6
+
+TEXTURE_SEED = 4221
+TEXTURE_SPAN_M = 0.2                # the texture's side on the hand (TEXTURE_TEXELS texels): features of 2-25 mm
+TEXTURE_COLOURS = ((0.56, 0.52, 0.47), (0.93, 0.88, 0.80))   # a light printed shell, darker joints
+SCREW_COUNT = 60                    # dark screw heads, 2-3 mm across
+SCREW_RADIUS_TEXELS = (3, 4)
+SCREW_RGB = (0.18, 0.18, 0.2)
 
 PALM_HALF_WIDTH_M = 0.042           # along x
 PALM_HALF_THICKNESS_M = 0.013       # along y
@@ -48,15 +62,35 @@ def hand_parts():
     return parts
 
 
-def add_hand_meshes(spec, body_name, rgba):
-    """Adds the generated palm and fingers to the body `body_name` of a MuJoCo spec."""
+def add_hand_meshes(spec, body_name):
+    """Adds the generated palm and fingers, with their textured material, to the body `body_name` of a
+    MuJoCo spec."""
+    texture = spec.add_texture(name=f"{body_name}_texture", type=mujoco.mjtTexture.mjTEXTURE_2D,
+                               width=TEXTURE_TEXELS, height=TEXTURE_TEXELS, nchannel=3)
+    texture.data = hand_texture()
+    material = spec.add_material(name=f"{body_name}_surface", specular=0.2, shininess=0.3)
+    material.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = texture.name
     body = spec.body(body_name)
     for name, (vertices, faces) in hand_parts().items():
         mesh = spec.add_mesh(name=f"{body_name}_{name}")
         mesh.uservert = vertices.astype(np.float64).ravel().tolist()
         mesh.userface = faces.astype(np.int32).ravel().tolist()
+        mesh.usertexcoord = (vertices[:, [0, 2]] / TEXTURE_SPAN_M).ravel().tolist()
         body.add_geom(name=f"{body_name}_{name}", type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh.name,
-                      rgba=rgba, contype=0, conaffinity=0)
+                      material=material.name, contype=0, conaffinity=0)
+
+
+@functools.lru_cache(maxsize=1)
+def hand_texture():
+    """The hand's RGB texels as bytes, the same in every world: value noise between the shell's two
+    colours with dark screw heads scattered over it."""
+    rng = np.random.default_rng(TEXTURE_SEED)
+    texels = surface_texture(rng, *TEXTURE_COLOURS, 0)
+    rows, cols = np.indices(texels.shape[:2])
+    for row, col, radius in zip(rng.integers(0, TEXTURE_TEXELS, SCREW_COUNT), rng.integers(0, TEXTURE_TEXELS, SCREW_COUNT),
+                                rng.integers(SCREW_RADIUS_TEXELS[0], SCREW_RADIUS_TEXELS[1] + 1, SCREW_COUNT)):
+        texels[(rows - row) ** 2 + (cols - col) ** 2 <= radius ** 2] = np.rint(255 * np.asarray(SCREW_RGB))
+    return texels.tobytes()
 
 
 def hand_mesh_from_model(model, body_id):

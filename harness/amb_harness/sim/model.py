@@ -7,7 +7,6 @@ import mujoco
 from amb_harness.sim.environment import add_environment
 from amb_harness.sim.hand_mesh import add_hand_meshes
 
-HAND_RGBA = [0.86, 0.80, 0.72, 1.0]
 NEAR_M, FAR_M, EXTENT_M = 0.05, 12.0, 4.0
 
 
@@ -18,7 +17,7 @@ def build_model(description, scene, distractors):
     for key in list(spec.keys):     # keyframes describe the robot alone; the world sets its joints itself
         spec.delete(key)
     if not spec.body(description.hand_body).geoms:
-        add_hand_meshes(spec, description.hand_body, HAND_RGBA)
+        add_hand_meshes(spec, description.hand_body)
     camera = _camera_of(spec, description)
     intrinsics = description.camera
     _check_intrinsics(intrinsics)

@@ -80,10 +80,12 @@ class SimWorld:
         return self._profiles.settled(self.time)
 
     # -- the Kinect --------------------------------------------------------------------------------
-    def capture(self):
-        """The Kinect's frame at the current time: registered depth (uint16 mm) and colour, with noise."""
+    def capture(self, depth=True):
+        """The Kinect's frame at the current time: registered depth (uint16 mm) and colour, with noise.
+        depth=False gives colour alone (depth_mm None), without the cost of the depth noise, for a caller
+        that only looks at colour; the colour is the same either way."""
         self._render_noise_free()
-        frame = Frame(depth_mm=self._noise.depth_mm(self._depth_noise_free),
+        frame = Frame(depth_mm=self._noise.depth_mm(self._depth_noise_free) if depth else None,
                       rgb=self._noise.colour(self._rgb_noise_free), time=self.time, index=self._frame_index)
         self._frame_index += 1
         return frame

@@ -35,5 +35,7 @@
 #include "amb/surfel.h"
 #include "amb/kinematics.h"
 #include "amb/flow.h"
+#include "amb/optim.h"
+#include "amb/box.h"
 
 #endif /* AMB_AMB_H */

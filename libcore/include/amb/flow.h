@@ -73,13 +73,22 @@ typedef struct amb_block_flow_config {
     int32_t radius;              /* search window +-radius pixels in x and y, 1..AMB_FLOW_MAX_RADIUS (8) */
     amb_flow_kernel kernel;      /* AMB_FLOW_KERNEL_AUTO unless comparing kernels */
     amb_flow_subpixel subpixel;  /* AMB_FLOW_SUBPIXEL_NONE for integer motion only */
+    int32_t still_margin;        /* a block stays at (0, 0) unless its least SAD is at least this much
+                                    below its SAD there: camera noise alone does not move a flat block.
+                                    0 takes the least SAD as it is; 64 asks for a grey level per pixel.
+                                    Sub-pixel refinement, too, needs the cost to rise by this much one
+                                    pixel away on one side */
+    int32_t normalise_brightness; /* 1: every frame is scaled to the mean grey level of the first frame
+                                     since init or restart before matching, so that a global change of the
+                                     light (flicker) does not move blocks; 0: frames as given */
 } amb_block_flow_config;
 
 /* The motion of one block from the previous frame to the latest. */
 typedef struct amb_block_motion {
-    float dx, dy;                 /* pixels; the integer minimum below, refined when subpixel is enabled */
-    int16_t search_dx, search_dy; /* the candidate with the least SAD; ties go to the smallest
-                                     dx^2 + dy^2, then the smallest dy, then the smallest dx */
+    float dx, dy;                 /* pixels; the integer displacement below, refined when subpixel is enabled */
+    int16_t search_dx, search_dy; /* the candidate with the least SAD (ties go to the smallest
+                                     dx^2 + dy^2, then the smallest dy, then the smallest dx), or (0, 0)
+                                     where that is not still_margin better */
     uint16_t sad;                 /* its sum of absolute differences over the 64 pixels */
 } amb_block_motion;
 
@@ -113,6 +122,11 @@ typedef struct amb_wave_config {
     int32_t max_frames;         /* capacity of an episode in motion frames */
     int32_t max_delays;         /* the most delays a detection may try */
     double lambda_hand;         /* correlation both components must reach (the thesis: 0.52) */
+    int32_t smoothing_frames;   /* 0 or 1: each block's motion as measured; an odd n >= 3: its running mean
+                                   over n frames first (fewer at the ends of the episode). The wave is
+                                   one frequency and the matching noise is spread over all of them: a mean
+                                   over a sixth of the period keeps 95% of the wave and a fifth of the
+                                   noise's power. At most 31 */
 } amb_wave_config;
 
 /* The sine that was passed through the wrist (Eq. 4.1): sin(2 pi f (t - start)) for start <= t <=
@@ -151,8 +165,9 @@ void amb_wave_begin(amb_wave *wave);
 int amb_wave_add_motion(amb_wave *wave, const amb_block_motion *motions, int32_t count, double time_s);
 int32_t amb_wave_frames(const amb_wave *wave);
 
-/* Correlates every block's x and y motion with the delayed signal (Eq. 4.5), marks the blocks that match,
- * and labels their connected sets, the largest first. Needs at least 3 frames. */
+/* Correlates every block's x and y motion (after the running mean of smoothing_frames) with the delayed
+ * signal (Eq. 4.5), marks the blocks that match, and labels their connected sets, the largest first.
+ * Needs at least 3 frames. */
 int amb_wave_detect(amb_wave *wave, const amb_wave_signal *signal, amb_wave_detection *detection);
 /* The component of rank `index` (0: the largest; equal sizes keep the order of their first block). */
 int amb_wave_component_at(const amb_wave *wave, int32_t index, amb_wave_component *component);
@@ -164,7 +179,8 @@ const float *amb_wave_ncc_y(const amb_wave *wave);
 const int32_t *amb_wave_best_delay_x(const amb_wave *wave);
 const int32_t *amb_wave_best_delay_y(const amb_wave *wave);
 const int32_t *amb_wave_labels(const amb_wave *wave);
-/* The correlation of one block's x and y motion against each delay of signal (Fig. 4.2), into
+/* The correlation of one block's x and y motion (smoothed as in detection) against each delay of signal
+ * (Fig. 4.2), into
  * ncc_x[signal->delays] and ncc_y[signal->delays]. */
 int amb_wave_ncc_curve(amb_wave *wave, const amb_wave_signal *signal, int32_t block, float *ncc_x, float *ncc_y);
 

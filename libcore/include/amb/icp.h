@@ -9,7 +9,8 @@
  * a pixel and matched to the frame's point at that pixel; when several model points land on one pixel a
  * z-buffer lets the nearest win. That costs O(M) for M model points. Pairs too far apart or whose normals
  * disagree are outliers. Each iteration re-matches and takes one point-to-plane step. It has converged
- * when a step turns the model by less than converged_rotation_rad and moves its centroid by less than
+ * (over all model points, after an optional coarse phase on a subset) when a step turns the model by less
+ * than converged_rotation_rad and moves its centroid by less than
  * converged_translation_m, or when two successive steps cancel to within those thresholds (the estimate
  * alternating between two sets of inliers); otherwise it stops at max_iterations. Too few inliers, or
  * inliers that leave a motion unconstrained, means lost.
@@ -48,27 +49,31 @@ typedef struct amb_icp_config {
     amb_intrinsics camera;        /* the frames' camera */
     int32_t max_iterations;       /* iterations of match + step before giving up (e.g. 30) */
     double max_distance_m;        /* pairs farther apart than this are outliers (e.g. 0.02) */
-    double max_normal_angle_rad;  /* pairs whose normals differ by more than this are outliers (e.g. 0.6) */
-    double converged_rotation_rad; /* converged when a step rotates less than this ... (e.g. 1e-5) */
-    double converged_translation_m; /* ... and moves the model's centroid less than this (e.g. 1e-5) */
+    double max_normal_angle_rad;  /* pairs whose normals differ by more than this are outliers (e.g. 0.79) */
+    double converged_rotation_rad; /* converged when a step rotates less than this ... (e.g. 1e-4) */
+    double converged_translation_m; /* ... and moves the model's centroid less than this (e.g. 2e-5) */
     int32_t min_inliers;          /* lost with fewer inliers than this (at least 6) */
-    double min_inlier_fraction;   /* lost when fewer than this fraction of the visible model points are
-                                     inliers (0 to 1) */
-    /* Beyond the thesis (0 gives the thesis's method, 1 is measured to be more precise on noisy frames): */
+    double min_inlier_fraction;   /* lost when fewer than this fraction of the frame's points are inliers
+                                     (0 to 1): the model no longer explains what the frame shows */
+    /* Beyond the thesis (0, 0, 1 give the thesis's method; 1, 1, 4 are measured more precise and faster by
+     * amb eval tracking and amb bench icp): */
     int32_t subpixel_matching;    /* 1: match a model point to the frame interpolated bilinearly at its exact
                                      projection (when the four pixels around it hold points) instead of the
                                      point of the nearest pixel */
     int32_t model_normals;        /* 1: measure the point-to-plane distance to the model point's tangent plane
                                      instead of the frame point's (whose normal is the noisier) */
+    int32_t coarse_stride;        /* > 1: the first iterations match only every coarse_stride-th model point,
+                                     until a step falls within 10 times the convergence thresholds; then all of
+                                     them, to convergence (1: all points throughout) */
 } amb_icp_config;
 
 typedef struct amb_icp_result {
     double T_cam_model[16]; /* row-major: the model's pose in the camera frame (the guess when lost) */
     double residual_m;      /* RMS point-to-plane distance of the inliers at the last matching */
-    int32_t inliers;        /* pairs kept at the last matching */
-    int32_t visible;        /* model points that faced the camera and projected into the image */
+    int32_t inliers;        /* pairs kept at the last matching (scaled by coarse_stride in the coarse phase) */
+    int32_t visible;        /* model points that faced the camera and projected into the image (likewise) */
     int32_t iterations;     /* match + step rounds made */
-    int32_t converged;      /* 1 when a step fell below the convergence thresholds */
+    int32_t converged;      /* 1 when the convergence criteria were met */
     int32_t lost;           /* 1 when the frame no longer shows the model */
 } amb_icp_result;
 

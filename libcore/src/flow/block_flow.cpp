@@ -32,6 +32,10 @@ int BlockFlow::check_config(const Config &c, ErrorText &why) {
         return why.fail(AMB_E_INVALID_ARGUMENT, "kernel %s cannot run on this CPU", amb_flow_kernel_name(c.kernel));
     if (c.subpixel < AMB_FLOW_SUBPIXEL_NONE || c.subpixel > AMB_FLOW_SUBPIXEL_EQUIANGULAR)
         return why.fail(AMB_E_INVALID_ARGUMENT, "subpixel %d is not an amb_flow_subpixel", static_cast<int>(c.subpixel));
+    if (c.still_margin < 0 || c.still_margin > 64 * 255)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "still_margin %d must be within 0..%d", c.still_margin, 64 * 255);
+    if (c.normalise_brightness != 0 && c.normalise_brightness != 1)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "normalise_brightness %d must be 0 or 1", c.normalise_brightness);
     return AMB_OK;
 }
 
@@ -99,14 +103,45 @@ int BlockFlow::push(const amb_grey_image &frame) {
         return error_.fail(AMB_E_INVALID_ARGUMENT, "stride %d is less than width %d", frame.stride, frame.width);
 
     std::swap(previous_, latest_);
-    std::uint8_t *interior = latest_ + config_.radius * stride_ + pad_;
-    for (std::int32_t v = 0; v < config_.height; ++v)
-        std::memcpy(interior + v * stride_, frame.pixels + static_cast<std::ptrdiff_t>(v) * frame.stride,
-                    static_cast<std::size_t>(config_.width));
+    if (config_.normalise_brightness)
+        copy_normalised(frame);
+    else
+        copy(frame);
     frames_ = std::min(frames_ + 1, 2);
     if (has_motion()) compute_motions();
     error_.clear();
     return AMB_OK;
+}
+
+void BlockFlow::copy(const amb_grey_image &frame) {
+    std::uint8_t *interior = latest_ + config_.radius * stride_ + pad_;
+    for (std::int32_t v = 0; v < config_.height; ++v)
+        std::memcpy(interior + v * stride_, frame.pixels + static_cast<std::ptrdiff_t>(v) * frame.stride,
+                    static_cast<std::size_t>(config_.width));
+}
+
+// A global change of the light scales every grey level by one gain; the frame is scaled back by the ratio
+// of the reference frame's grey-level sum to its own, through a table of the 256 levels.
+void BlockFlow::copy_normalised(const amb_grey_image &frame) {
+    std::uint64_t sum = 0;
+    for (std::int32_t v = 0; v < config_.height; ++v) {
+        const std::uint8_t *row = frame.pixels + static_cast<std::ptrdiff_t>(v) * frame.stride;
+        std::uint32_t row_sum = 0;  // < 2^32: a row is at most kMaxSide pixels
+        for (std::int32_t u = 0; u < config_.width; ++u) row_sum += row[u];
+        sum += row_sum;
+    }
+    if (frames_ == 0) reference_sum_ = sum;
+    // The gain in 16.16 fixed point; a black frame (or reference) is left as it is.
+    const std::uint64_t gain = sum > 0 && reference_sum_ > 0 ? (reference_sum_ << 16) / sum : std::uint64_t{1} << 16;
+    std::uint8_t level[256];
+    for (std::uint32_t g = 0; g < 256; ++g)
+        level[g] = static_cast<std::uint8_t>(std::min<std::uint64_t>(255, (g * gain + 0x8000) >> 16));
+    std::uint8_t *interior = latest_ + config_.radius * stride_ + pad_;
+    for (std::int32_t v = 0; v < config_.height; ++v) {
+        const std::uint8_t *in = frame.pixels + static_cast<std::ptrdiff_t>(v) * frame.stride;
+        std::uint8_t *out = interior + v * stride_;
+        for (std::int32_t u = 0; u < config_.width; ++u) out[u] = level[in[u]];
+    }
 }
 
 void BlockFlow::compute_motions() {
@@ -128,7 +163,11 @@ void BlockFlow::compute_motions() {
             search.dx_max = std::min(r, config_.width - size - x);
             search.block = previous_ + interior + y * stride_ + x;
             search.origin = latest_ + interior + y * stride_ + x;
-            const flow::BlockMatch match = search_(search, costs_);
+            flow::BlockMatch match = search_(search, costs_);
+            // Stay still unless moving is clearly better: noise on a flat block makes any displacement
+            // about as good as any other.
+            const std::uint16_t still_sad = costs_[r * lanes_ + r];
+            if (still_sad < match.sad + config_.still_margin) match = {0, 0, still_sad};
 
             amb_block_motion &motion = motions_[by * blocks_x_ + bx];
             motion.search_dx = match.dx;
@@ -137,11 +176,15 @@ void BlockFlow::compute_motions() {
             motion.dx = match.dx;
             motion.dy = match.dy;
             if (config_.subpixel == AMB_FLOW_SUBPIXEL_NONE) continue;
-            // Refine x and y separately where both neighbours were searched.
+            // Refine x and y separately where both neighbours were searched and the cost rises by the
+            // still margin at least on one side: on a flat block the neighbours differ by noise only.
             const std::uint16_t *at = costs_ + (match.dy + r) * lanes_ + match.dx + r;
-            if (match.dx > search.dx_min && match.dx < search.dx_max)
+            const auto rises = [&](std::uint16_t minus, std::uint16_t plus) {
+                return std::max(minus, plus) >= match.sad + config_.still_margin;
+            };
+            if (match.dx > search.dx_min && match.dx < search.dx_max && rises(at[-1], at[1]))
                 motion.dx += flow::subpixel_offset(config_.subpixel, at[-1], match.sad, at[1]);
-            if (match.dy > search.dy_min && match.dy < search.dy_max)
+            if (match.dy > search.dy_min && match.dy < search.dy_max && rises(at[-lanes_], at[lanes_]))
                 motion.dy += flow::subpixel_offset(config_.subpixel, at[-lanes_], match.sad, at[lanes_]);
         }
     }

@@ -13,6 +13,7 @@ constexpr std::int32_t kMaxFrames = 1 << 16;
 // A series whose spread (root of the summed squared deviations) is below this did not move: its
 // correlation is reported as 0 rather than as noise divided by nearly nothing.
 constexpr double kStillSpread = 1e-4;
+constexpr std::int32_t kMaxSmoothingFrames = 31;
 
 }  // namespace
 
@@ -27,6 +28,10 @@ int WaveDetector::check_config(const Config &c, ErrorText &why) {
         return why.fail(AMB_E_INVALID_ARGUMENT, "max_delays %d must be within 1..%d", c.max_delays, kMaxFrames);
     if (!(c.lambda_hand > -1.0) || !(c.lambda_hand <= 1.0))
         return why.fail(AMB_E_INVALID_ARGUMENT, "lambda_hand %g must be within (-1, 1]", c.lambda_hand);
+    if (c.smoothing_frames < 0 || c.smoothing_frames > kMaxSmoothingFrames ||
+        (c.smoothing_frames > 1 && c.smoothing_frames % 2 == 0))
+        return why.fail(AMB_E_INVALID_ARGUMENT, "smoothing_frames %d must be 0, 1 or odd within 3..%d",
+                        c.smoothing_frames, kMaxSmoothingFrames);
     return AMB_OK;
 }
 
@@ -46,7 +51,9 @@ void WaveDetector::lay_out(MemoryLayout &layout, const Config &c, WaveDetector *
     std::int32_t *labels = layout.take<std::int32_t>(blocks);
     std::int32_t *scratch = layout.take<std::int32_t>(blocks);
     flow::BlockSet *sets = layout.take<flow::BlockSet>(blocks);
+    float *smoothed = layout.take<float>(frames);
     if (!self) return;
+    self->smoothed_ = smoothed;
     self->motion_x_ = motion_x;
     self->motion_y_ = motion_y;
     self->times_ = times;
@@ -123,6 +130,21 @@ void WaveDetector::build_delayed_signals(const amb_wave_signal &s) {
     }
 }
 
+// The running mean over the frames i - h .. i + h that exist (h = smoothing_frames / 2), by a running sum
+// in double so that it does not drift.
+const float *WaveDetector::prepared(const float *series) {
+    const std::int32_t h = config_.smoothing_frames / 2;
+    if (h == 0) return series;
+    double sum = 0.0;
+    std::int32_t first = 0, end = 0;  // the window [first, end)
+    for (std::int32_t i = 0; i < frames_; ++i) {
+        for (; end < std::min(frames_, i + h + 1); ++end) sum += series[end];
+        for (; first < i - h; ++first) sum -= series[first];
+        smoothed_[i] = static_cast<float>(sum / (end - first));
+    }
+    return smoothed_;
+}
+
 double WaveDetector::spread(const float *series) const {
     double sum = 0.0, squares = 0.0;
     for (std::int32_t i = 0; i < frames_; ++i) sum += series[i];
@@ -161,8 +183,8 @@ int WaveDetector::detect(const amb_wave_signal &signal, amb_wave_detection &dete
     const std::size_t stride = static_cast<std::size_t>(config_.max_frames);
     std::int32_t matched = 0;
     for (std::int32_t b = 0; b < blocks_; ++b) {
-        ncc_x_[b] = best_correlation(motion_x_ + b * stride, &delay_x_[b], signal.delays);
-        ncc_y_[b] = best_correlation(motion_y_ + b * stride, &delay_y_[b], signal.delays);
+        ncc_x_[b] = best_correlation(prepared(motion_x_ + b * stride), &delay_x_[b], signal.delays);
+        ncc_y_[b] = best_correlation(prepared(motion_y_ + b * stride), &delay_y_[b], signal.delays);
         // Sec. 4.2.1: a block matches the exploratory wave when both components reach lambda_hand.
         matched_[b] = ncc_x_[b] >= config_.lambda_hand && ncc_y_[b] >= config_.lambda_hand;
         scores_[b] = std::min(ncc_x_[b], ncc_y_[b]);
@@ -195,12 +217,12 @@ int WaveDetector::ncc_curve(const amb_wave_signal &signal, std::int32_t block, f
     if (const int status = check_signal(signal)) return status;
     build_delayed_signals(signal);
     const std::size_t stride = static_cast<std::size_t>(config_.max_frames);
-    const float *series_x = motion_x_ + block * stride, *series_y = motion_y_ + block * stride;
-    const double spread_x = spread(series_x), spread_y = spread(series_y);
-    for (std::int32_t k = 0; k < signal.delays; ++k) {
-        ncc_x[k] = correlation(series_x, spread_x, k);
-        ncc_y[k] = correlation(series_y, spread_y, k);
-    }
+    const float *series_x = prepared(motion_x_ + block * stride);
+    const double spread_x = spread(series_x);
+    for (std::int32_t k = 0; k < signal.delays; ++k) ncc_x[k] = correlation(series_x, spread_x, k);
+    const float *series_y = prepared(motion_y_ + block * stride);
+    const double spread_y = spread(series_y);
+    for (std::int32_t k = 0; k < signal.delays; ++k) ncc_y[k] = correlation(series_y, spread_y, k);
     error_.clear();
     return AMB_OK;
 }

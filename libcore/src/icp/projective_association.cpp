@@ -1,62 +1,102 @@
 // projective_association.cpp: projective matching with a z-buffer (Sec. 4.2.3.1, Rusinkiewicz and Levoy 2001).
 #include "amb/icp/projective_association.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace amb {
 
+namespace {
+
+// Model points are projected a chunk at a time: first every point of the chunk in one branch-free loop
+// (which the compiler vectorises), then the z-buffer, one point after the other.
+constexpr std::int32_t kChunk = 256;
+
+struct ChunkProjection {
+    float depth[kChunk];
+    float u[kChunk];
+    float v[kChunk];
+    std::int32_t pixel[kChunk];  // -1: behind the camera, facing away or outside the image
+};
+
+}  // namespace
+
 std::int32_t associate_projectively(const amb_oriented_points &model, const ModelPose &pose, const DepthCloud &frame,
-                                    float *nearest_depth, std::int32_t *model_of_point) {
+                                    float *nearest_depth, std::int32_t *model_of_point, const Projections *projections,
+                                    std::int32_t stride) {
     const amb_intrinsics &k = frame.camera();
     const float fx = static_cast<float>(k.fx), fy = static_cast<float>(k.fy);
     const float cx = static_cast<float>(k.cx), cy = static_cast<float>(k.cy);
+    // Pixel (i, j) covers [i - 1/2, i + 1/2) x [j - 1/2, j + 1/2).
+    const float u_end = static_cast<float>(k.width) - 0.5f, v_end = static_cast<float>(k.height) - 0.5f;
+    const std::int32_t width = k.width;
     const std::int32_t *point_at_pixel = frame.point_at_pixel();
     for (std::int32_t j = 0; j < frame.size(); ++j) {
         nearest_depth[j] = std::numeric_limits<float>::infinity();
         model_of_point[j] = -1;
     }
+    // The camera's centre in the model frame, -R^T t: a normal faces the camera when n . (camera - p) > 0.
+    const Eigen::Vector3f camera = -(pose.rotation.transpose() * pose.translation);
+    const Eigen::Matrix3f &r = pose.rotation;
+    const Eigen::Vector3f &t = pose.translation;
+    ChunkProjection chunk;
     std::int32_t visible = 0;
-    for (std::int32_t i = 0; i < model.count; ++i) {
-        const Eigen::Vector3f p = pose.position(model, i);
-        // Visible when in front of the camera and the normal faces it: n . (0 - p) > 0.
-        if (!(p.z() > 0.0f) || pose.normal(model, i).dot(p) >= 0.0f) continue;
-        const float inv_z = 1.0f / p.z();
-        const float u = fx * p.x() * inv_z + cx, v = fy * p.y() * inv_z + cy;
-        // The pixel whose centre is nearest; pixel centres are at integer coordinates.
-        const float ur = std::nearbyint(u), vr = std::nearbyint(v);
-        if (!(ur >= 0.0f && vr >= 0.0f && ur < float(k.width) && vr < float(k.height))) continue;
-        ++visible;
-        const std::int32_t j = point_at_pixel[static_cast<std::int32_t>(vr) * k.width + static_cast<std::int32_t>(ur)];
-        if (j < 0 || !(p.z() < nearest_depth[j])) continue;
-        nearest_depth[j] = p.z();
-        model_of_point[j] = i;
+    for (std::int32_t first = 0; first < model.count; first += kChunk * stride) {
+        const std::int32_t n = std::min<std::int32_t>(kChunk, (model.count - first + stride - 1) / stride);
+        const float *position = model.positions + 3 * static_cast<std::ptrdiff_t>(first);
+        const float *normal = model.normals + 3 * static_cast<std::ptrdiff_t>(first);
+        for (std::int32_t c = 0; c < n; ++c) {
+            const float *q = position + 3 * stride * c, *m = normal + 3 * stride * c;
+            const float x = r(0, 0) * q[0] + r(0, 1) * q[1] + r(0, 2) * q[2] + t.x();
+            const float y = r(1, 0) * q[0] + r(1, 1) * q[1] + r(1, 2) * q[2] + t.y();
+            const float z = r(2, 0) * q[0] + r(2, 1) * q[1] + r(2, 2) * q[2] + t.z();
+            const float facing = m[0] * (camera.x() - q[0]) + m[1] * (camera.y() - q[1]) + m[2] * (camera.z() - q[2]);
+            const float inv_z = 1.0f / z;
+            const float u = fx * x * inv_z + cx, v = fy * y * inv_z + cy;
+            const bool usable = facing > 0.0f && z > 0.0f && u >= -0.5f && v >= -0.5f && u < u_end && v < v_end;
+            // The pixel whose centre is nearest (u + 1/2 >= 0 when usable, so truncation rounds down).
+            const std::int32_t pixel = static_cast<std::int32_t>(usable ? v + 0.5f : 0.0f) * width +
+                                       static_cast<std::int32_t>(usable ? u + 0.5f : 0.0f);
+            chunk.pixel[c] = usable ? pixel : -1;
+            chunk.depth[c] = z;
+            chunk.u[c] = u;
+            chunk.v[c] = v;
+        }
+        for (std::int32_t c = 0; c < n; ++c) {
+            if (chunk.pixel[c] < 0) continue;
+            ++visible;
+            const std::int32_t j = point_at_pixel[chunk.pixel[c]];
+            if (j < 0 || !(chunk.depth[c] < nearest_depth[j])) continue;
+            nearest_depth[j] = chunk.depth[c];
+            model_of_point[j] = first + c * stride;
+            if (projections) projections->u[j] = chunk.u[c], projections->v[j] = chunk.v[c];
+        }
     }
     return visible;
 }
 
-bool interpolate_frame(const DepthCloud &frame, const Eigen::Vector3f &s, Eigen::Vector3f &point, Eigen::Vector3f &normal) {
+bool interpolate_frame(const DepthCloud &frame, float u, float v, Eigen::Vector3f &point, Eigen::Vector3f &normal) {
     const amb_intrinsics &k = frame.camera();
-    const float u = static_cast<float>(k.fx) * s.x() / s.z() + static_cast<float>(k.cx);
-    const float v = static_cast<float>(k.fy) * s.y() / s.z() + static_cast<float>(k.cy);
-    const float u_floor = std::floor(u), v_floor = std::floor(v);
-    if (!(u_floor >= 0.0f && v_floor >= 0.0f && u_floor + 1.0f < float(k.width) && v_floor + 1.0f < float(k.height)))
-        return false;
-    const std::int32_t corner = static_cast<std::int32_t>(v_floor) * k.width + static_cast<std::int32_t>(u_floor);
+    if (!(u >= 0.0f && v >= 0.0f)) return false;
+    const std::int32_t u0 = static_cast<std::int32_t>(u), v0 = static_cast<std::int32_t>(v);
+    if (u0 + 1 >= k.width || v0 + 1 >= k.height) return false;
+    const std::int32_t corner = v0 * k.width + u0;
     const std::int32_t *at = frame.point_at_pixel();
     const std::int32_t neighbours[4] = {at[corner], at[corner + 1], at[corner + k.width], at[corner + k.width + 1]};
-    if (neighbours[0] < 0 || neighbours[1] < 0 || neighbours[2] < 0 || neighbours[3] < 0) return false;
-    const float a = u - u_floor, b = v - v_floor;
+    if ((neighbours[0] | neighbours[1] | neighbours[2] | neighbours[3]) < 0) return false;
+    const float a = u - static_cast<float>(u0), b = v - static_cast<float>(v0);
     const float weights[4] = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
     Eigen::Vector3f p = Eigen::Vector3f::Zero(), n = Eigen::Vector3f::Zero();
     for (int c = 0; c < 4; ++c) {
         p += weights[c] * Eigen::Map<const Eigen::Vector3f>(frame.points() + 3 * neighbours[c]);
         n += weights[c] * Eigen::Map<const Eigen::Vector3f>(frame.normals() + 3 * neighbours[c]);
     }
-    const float length = n.norm();
-    if (!(length > 0.0f)) return false;
+    const float length_sq = n.squaredNorm();
+    if (!(length_sq > 0.0f)) return false;
     point = p;
-    normal = n / length;
+    normal = n / std::sqrt(length_sq);
     return true;
 }
 

@@ -35,6 +35,8 @@ int ProjectiveIcp::check_config(const Config &c, ErrorText &why) {
         return why.fail(AMB_E_INVALID_ARGUMENT, "convergence thresholds %g rad, %g m must be >= 0",
                         c.converged_rotation_rad, c.converged_translation_m);
     if (c.min_inliers < 6) return why.fail(AMB_E_INVALID_ARGUMENT, "min_inliers %d must be >= 6", c.min_inliers);
+    if (c.coarse_stride < 0 || c.coarse_stride > 64)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "coarse_stride %d must be in [0, 64]", c.coarse_stride);
     if (!(c.min_inlier_fraction >= 0 && c.min_inlier_fraction <= 1))
         return why.fail(AMB_E_INVALID_ARGUMENT, "min_inlier_fraction %g must be in [0, 1]", c.min_inlier_fraction);
     return AMB_OK;
@@ -43,7 +45,13 @@ int ProjectiveIcp::check_config(const Config &c, ErrorText &why) {
 void ProjectiveIcp::lay_out(MemoryLayout &layout, const Config &c, ProjectiveIcp *self) {
     float *nearest_depth = layout.take<float>(static_cast<std::size_t>(c.max_points));
     std::int32_t *model_of_point = layout.take<std::int32_t>(static_cast<std::size_t>(c.max_points));
-    if (self) self->nearest_depth_ = nearest_depth, self->model_of_point_ = model_of_point;
+    float *projected_u = layout.take<float>(static_cast<std::size_t>(c.max_points));
+    float *projected_v = layout.take<float>(static_cast<std::size_t>(c.max_points));
+    if (!self) return;
+    self->nearest_depth_ = nearest_depth;
+    self->model_of_point_ = model_of_point;
+    self->projected_u_ = projected_u;
+    self->projected_v_ = projected_v;
 }
 
 int ProjectiveIcp::align(const amb_oriented_points &model, const DepthCloud &frame, const Matrix4 &T_guess,
@@ -64,9 +72,12 @@ int ProjectiveIcp::align(const amb_oriented_points &model, const DepthCloud &fra
     const Eigen::Vector3d model_centroid = centroid(model);
     const float *points = frame.points(), *normals = frame.normals();
     Matrix4 T = T_guess, previous_step = Matrix4::Identity();
+    std::int32_t stride = config_.coarse_stride > 1 ? config_.coarse_stride : 1;
     for (std::int32_t iteration = 1; iteration <= config_.max_iterations; ++iteration) {
         const ModelPose pose{T.topLeftCorner<3, 3>().cast<float>(), T.topRightCorner<3, 1>().cast<float>()};
-        const std::int32_t visible = associate_projectively(model, pose, frame, nearest_depth_, model_of_point_);
+        const Projections projections{projected_u_, projected_v_};
+        const std::int32_t visible = associate_projectively(model, pose, frame, nearest_depth_, model_of_point_,
+                                                            config_.subpixel_matching ? &projections : nullptr, stride);
         // Eq. 4.9: eta(i) = 1 for a model point matched to a frame point that passes the outlier tests.
         const Eigen::Vector3d pivot = T.topLeftCorner<3, 3>() * model_centroid + T.topRightCorner<3, 1>();
         PointToPlaneSystem system(pivot);
@@ -76,33 +87,42 @@ int ProjectiveIcp::align(const amb_oriented_points &model, const DepthCloud &fra
             const Eigen::Vector3f s = pose.position(model, i), s_normal = pose.normal(model, i);
             Eigen::Vector3f d = Eigen::Map<const Eigen::Vector3f>(points + 3 * j);
             Eigen::Vector3f n = Eigen::Map<const Eigen::Vector3f>(normals + 3 * j);
-            if (config_.subpixel_matching) interpolate_frame(frame, s, d, n);
+            if (config_.subpixel_matching) interpolate_frame(frame, projected_u_[j], projected_v_[j], d, n);
             if ((s - d).squaredNorm() > max_distance_sq || s_normal.dot(n) < cos_max_angle) continue;
             system.add(s, d, config_.model_normals ? s_normal : n);
         }
         result.iterations = iteration;
-        result.visible = visible;
-        result.inliers = system.pairs();
+        result.visible = visible * stride;
+        result.inliers = system.pairs() * stride;
         result.residual_m = system.pairs() > 0 ? std::sqrt(system.squared_error() / system.pairs()) : 0.0;
         Matrix4 step;
-        if (system.pairs() < config_.min_inliers || system.pairs() < config_.min_inlier_fraction * visible ||
+        if (result.inliers < config_.min_inliers || result.inliers < config_.min_inlier_fraction * frame.size() ||
             !system.solve(step)) {
             result.lost = 1;
             transform_to_row_major(T_guess, result.T_cam_model);
-            return error_.fail(AMB_E_LOST, "lost: %d inliers of %d visible model points", system.pairs(), visible);
+            return error_.fail(AMB_E_LOST, "lost: %d inliers for %d frame points and %d visible model points",
+                               result.inliers, frame.size(), result.visible);
         }
         T = step * T;
         // Re-orthonormalise against the drift of many products.
         const Eigen::Quaterniond q(Eigen::Matrix3d(T.topLeftCorner<3, 3>()));
         T.topLeftCorner<3, 3>() = q.normalized().toRotationMatrix();
         transform_to_row_major(T, result.T_cam_model);
-        // Converged when a step, or two successive steps together, turn the model and move its centroid less
-        // than the thresholds.
-        auto small = [&](const Matrix4 &motion) {
+        // A motion is small when it turns the model and moves its centroid less than scale times the
+        // thresholds.
+        auto small = [&](const Matrix4 &motion, double scale) {
             const double moved = (motion.topLeftCorner<3, 3>() * pivot + motion.topRightCorner<3, 1>() - pivot).norm();
-            return rotation_angle(motion) < config_.converged_rotation_rad && moved < config_.converged_translation_m;
+            return rotation_angle(motion) < scale * config_.converged_rotation_rad &&
+                   moved < scale * config_.converged_translation_m;
         };
-        if (small(step) || small(step * previous_step)) {
+        if (stride > 1) {
+            // The coarse phase ends when its steps come within ten times the thresholds.
+            if (small(step, 10.0)) stride = 1;
+            continue;
+        }
+        // Converged when a step, or two successive steps together (the estimate alternating between two
+        // sets of inliers), are small.
+        if (small(step, 1.0) || small(step * previous_step, 1.0)) {
             result.converged = 1;
             error_.clear();
             return AMB_OK;

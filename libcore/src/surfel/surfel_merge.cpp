@@ -61,7 +61,7 @@ int SurfelModel::merge(const DepthCloud &cloud, const Matrix4 &T_cam_model, amb_
     if (!is_rigid_transform(T_cam_model)) return error_.fail(AMB_E_INVALID_ARGUMENT, "T_cam_model is not a rigid transform");
 
     const ModelPose pose{T_cam_model.topLeftCorner<3, 3>().cast<float>(), T_cam_model.topRightCorner<3, 1>().cast<float>()};
-    associate_projectively(points(), pose, cloud, nearest_depth_, surfel_of_point_);
+    associate_projectively(points(), pose, cloud, nearest_depth_, surfel_of_point_, nullptr);
     const float *normals = cloud.normals();
     auto has_normal = [&](std::int32_t j) { return normals[3 * j] != 0.0f || normals[3 * j + 1] != 0.0f || normals[3 * j + 2] != 0.0f; };
     std::int32_t unmatched = 0;

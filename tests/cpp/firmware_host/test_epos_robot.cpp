@@ -141,6 +141,28 @@ TEST(EposRobot, HomingOffsetsMapEncoderToTrueAngles) {
     EXPECT_NEAR(measured[2], 0.5, 1.0 / ticks_per_rad);
 }
 
+// The cycle runs only inside EposRobot's calls: a caller that waits elsewhere for one camera period loses
+// nothing, one that stops serving the bus for longer gets a safe halt at its next call.
+TEST(EposRobot, ACallerThatStopsServingTheBusIsHaltedAtItsNextCall) {
+    SimulatedBert b;
+    ASSERT_TRUE(b.robot->start().is_ok());
+    const std::vector<double> target = pose(b, 0.5);
+    ASSERT_TRUE(b.robot->command_positions(target.data(), nullptr).is_ok());
+    b.robot->run_until(b.now() + 0.2);
+    b.network->run_for(1.0 / 30.0);  // the nodes run on, the master is not called
+    b.robot->run_until(b.now() + 0.05);
+    EXPECT_FALSE(b.robot->halted()) << b.robot->halt_reason();
+    b.network->run_for(0.2);
+    b.robot->service();
+    ASSERT_TRUE(b.robot->halted());
+    EXPECT_NE(b.robot->halt_reason().find("no position for"), std::string::npos) << b.robot->halt_reason();
+    b.robot->run_until(b.now() + 1.0);
+    for (std::size_t j = 0; j < b.nodes.size(); ++j) {
+        EXPECT_EQ(b.nodes[j].drive_state(), c402::DriveState::quick_stop_active) << j;
+        EXPECT_EQ(b.nodes[j].velocity_ticks_s(), 0.0) << j;
+    }
+}
+
 // ---- faults ------------------------------------------------------------------------------------------
 
 struct FaultOutcome {

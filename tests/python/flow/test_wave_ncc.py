@@ -24,6 +24,13 @@ def episode(seed):
     return t, motion
 
 
+def running_mean(series, frames):
+    """The mean over `frames` frames centred on each, fewer at the ends (np.convolve of the series and of
+    ones: sums over the window and the counts in it)."""
+    window = np.ones(frames)
+    return np.convolve(series, window, mode="same") / np.convolve(np.ones_like(series), window, mode="same")
+
+
 def numpy_ncc(series, t):
     """max over the delays of Eq. 4.5, rho = cov / sqrt(var var), with np.corrcoef, and the argmax."""
     s = t - START
@@ -37,9 +44,10 @@ def numpy_ncc(series, t):
     return best, best_k
 
 
-def test_ncc_map_matches_numpy_and_the_hand_is_the_largest_matching_set():
+@pytest.mark.parametrize("smoothing", [0, 5])
+def test_ncc_map_matches_numpy_and_the_hand_is_the_largest_matching_set(smoothing):
     t, motion = episode(1)
-    wave = amb_core.WaveDetector(BLOCKS_X, BLOCKS_Y, max_frames=FRAMES, max_delays=DELAYS)
+    wave = amb_core.WaveDetector(BLOCKS_X, BLOCKS_Y, max_frames=FRAMES, max_delays=DELAYS, smoothing_frames=smoothing)
     for i in range(FRAMES):
         wave.add_motion(motion[i], float(t[i]))
     result = wave.detect(FREQUENCY, START, CYCLES, DELAYS)
@@ -48,7 +56,8 @@ def test_ncc_map_matches_numpy_and_the_hand_is_the_largest_matching_set():
     for by in range(BLOCKS_Y):
         for bx in range(BLOCKS_X):
             for ours, delays, component in ((ncc_x, wave.best_delay_x, "dx"), (ncc_y, wave.best_delay_y, "dy")):
-                expected, k = numpy_ncc(motion[component][:, by, bx].astype(float), t)
+                series = motion[component][:, by, bx].astype(float)
+                expected, k = numpy_ncc(running_mean(series, smoothing) if smoothing else series, t)
                 assert ours[by, bx] == pytest.approx(expected, abs=2e-5), (by, bx, component)
                 if expected > 0.3:
                     assert delays[by, bx] == k

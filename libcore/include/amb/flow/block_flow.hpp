@@ -2,7 +2,8 @@
 //
 // Each frame is copied into one of two padded buffers; the pad (radius + 16 pixels wide, zeros) lets the
 // SIMD kernels load whole rows next to the image border. Blocks whose search window would leave the
-// frame search only the displacements that stay inside it.
+// frame search only the displacements that stay inside it. Optionally every frame is scaled to the
+// brightness of the first of the sequence on its way in, against flickering light.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +34,9 @@ public:
 
 private:
     void fill_rank_tables();
+    // The frame into the padded buffer latest_, as it is or scaled to the reference brightness.
+    void copy(const amb_grey_image &frame);
+    void copy_normalised(const amb_grey_image &frame);
     void compute_motions();
 
     Config config_;
@@ -49,6 +53,7 @@ private:
     std::uint16_t *lane_of_rank_ = nullptr;
     amb_block_motion *motions_ = nullptr;
     int frames_ = 0;  // frames pushed since the last restart (counts to 2)
+    std::uint64_t reference_sum_ = 0;  // grey-level sum of the first frame since the restart (normalise_brightness)
 };
 
 }  // namespace amb

@@ -2,7 +2,8 @@
 //
 // An episode stores each block's x and y motion, frame by frame, block-major so that a block's series is
 // contiguous. Detection builds the delayed input signals once (zero-mean, unit-norm), correlates every
-// block's two series with each of them, and labels the connected sets of blocks that match.
+// block's two series (optionally smoothed by a running mean) with each of them, and labels the connected
+// sets of blocks that match.
 #pragma once
 
 #include <cstdint>
@@ -39,6 +40,8 @@ public:
 private:
     int check_signal(const amb_wave_signal &signal);
     void build_delayed_signals(const amb_wave_signal &signal);
+    // The series of one block's motion as correlated: itself, or its running mean (into smoothed_).
+    const float *prepared(const float *series);
     // Root of the summed squared deviations of a series from its mean.
     double spread(const float *series) const;
     // Eq. 4.5 between a series and delayed signal `delay`; 0 for a series that did not move.
@@ -58,6 +61,7 @@ private:
     std::int32_t *delay_x_ = nullptr, *delay_y_ = nullptr;
     std::uint8_t *matched_ = nullptr;
     float *scores_ = nullptr;  // min(ncc x, ncc y) per block
+    float *smoothed_ = nullptr;  // max_frames: one series after the running mean
     std::int32_t *labels_ = nullptr, *scratch_ = nullptr;
     flow::BlockSet *sets_ = nullptr;
 };

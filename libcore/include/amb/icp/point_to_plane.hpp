@@ -21,12 +21,15 @@ public:
     // Eq. 4.9: one pair's row of the linearised least-squares problem.
     void add(const Eigen::Vector3f &source, const Eigen::Vector3f &target, const Eigen::Vector3f &normal) {
         const Eigen::Vector3f s = source - pivot_;
-        const float error = (source - target).dot(normal);
-        Eigen::Matrix<double, 6, 1> j;
-        j << s.cross(normal).cast<double>(), normal.cast<double>();
-        hessian_.selfadjointView<Eigen::Upper>().rankUpdate(j);
-        gradient_ += j * double(error);
-        squared_error_ += double(error) * error;
+        const double error = (source - target).dot(normal);
+        const Eigen::Vector3f moment = s.cross(normal);
+        const double j[6] = {moment.x(), moment.y(), moment.z(), normal.x(), normal.y(), normal.z()};
+        // The upper triangle of J^T J, row by row.
+        double *h = hessian_;
+        for (int r = 0; r < 6; ++r)
+            for (int c = r; c < 6; ++c) *h++ += j[r] * j[c];
+        for (int r = 0; r < 6; ++r) gradient_[r] += j[r] * error;
+        squared_error_ += error * error;
         ++pairs_;
     }
 
@@ -40,8 +43,8 @@ public:
 
 private:
     Eigen::Vector3f pivot_;
-    Eigen::Matrix<double, 6, 6> hessian_ = Eigen::Matrix<double, 6, 6>::Zero();  // upper triangle
-    Eigen::Matrix<double, 6, 1> gradient_ = Eigen::Matrix<double, 6, 1>::Zero();
+    double hessian_[21] = {};  // the upper triangle of H, row by row
+    double gradient_[6] = {};
     double squared_error_ = 0.0;
     std::int32_t pairs_ = 0;
 };

@@ -21,17 +21,25 @@ struct ModelPose {
     }
 };
 
-// For each point j of the frame, model_of_point[j] is the model point matched to it or -1, and
-// nearest_depth[j] that model point's depth: every model point whose normal faces the camera is projected to
-// its pixel, and of those landing on one point's pixel the nearest wins (a z-buffer), O(M). Both arrays hold
-// frame.size() entries. Returns the number of model points that faced the camera and projected into the
+// Where the model point matched to each frame point projects: the pixel coordinates u, v (pixel centres
+// at integers).
+struct Projections {
+    float *u;
+    float *v;
+};
+
+// For each point j of the frame, model_of_point[j] is the model point matched to it or -1, nearest_depth[j]
+// that model point's depth and projections (when not null) where it projects: every model point whose normal
+// faces the camera is projected to its pixel, and of those landing on one point's pixel the nearest wins (a
+// z-buffer), O(M). Only every stride-th model point takes part (1: all). The arrays hold frame.size()
+// entries. Returns the number of model points taking part that faced the camera and projected into the
 // image.
 std::int32_t associate_projectively(const amb_oriented_points &model, const ModelPose &pose, const DepthCloud &frame,
-                                    float *nearest_depth, std::int32_t *model_of_point);
+                                    float *nearest_depth, std::int32_t *model_of_point, const Projections *projections,
+                                    std::int32_t stride = 1);
 
-// The frame's surface at the exact projection of s (camera frame): the bilinear interpolation of the points
-// and normals of the four pixels around it. False, leaving point and normal alone, unless all four pixels
-// hold points.
-bool interpolate_frame(const DepthCloud &frame, const Eigen::Vector3f &s, Eigen::Vector3f &point, Eigen::Vector3f &normal);
+// The frame's surface at image position (u, v): the bilinear interpolation of the points and normals of the
+// four pixels around it. False, leaving point and normal alone, unless all four pixels hold points.
+bool interpolate_frame(const DepthCloud &frame, float u, float v, Eigen::Vector3f &point, Eigen::Vector3f &normal);
 
 }  // namespace amb

@@ -29,6 +29,8 @@ private:
     ErrorText error_;
     float *nearest_depth_ = nullptr;         // max_points: the z-buffer
     std::int32_t *model_of_point_ = nullptr; // max_points
+    float *projected_u_ = nullptr;           // max_points: where the matched model point projects
+    float *projected_v_ = nullptr;
 };
 
 }  // namespace amb

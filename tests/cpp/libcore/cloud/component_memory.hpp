@@ -53,12 +53,13 @@ inline amb_icp_config hand_icp_config() {
     c.max_iterations = 30;
     c.max_distance_m = 0.02;
     c.max_normal_angle_rad = 45.0 * M_PI / 180.0;
-    c.converged_rotation_rad = 1e-5;
-    c.converged_translation_m = 1e-5;
+    c.converged_rotation_rad = 1e-4;
+    c.converged_translation_m = 2e-5;
     c.min_inliers = 100;
     c.min_inlier_fraction = 0.2;
     c.subpixel_matching = 1;
     c.model_normals = 1;
+    c.coarse_stride = 4;
     return c;
 }
 

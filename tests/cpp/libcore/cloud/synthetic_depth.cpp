@@ -1,6 +1,7 @@
 // synthetic_depth.cpp: ray casting of spheres, boxes and planes.
 #include "synthetic_depth.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -142,6 +143,27 @@ Rendering Scene::render(const amb_intrinsics &k, const Eigen::Isometry3d &T_cam_
         }
     }
     return r;
+}
+
+double Scene::distance_to_surface(const Eigen::Vector3d &p) const {
+    double best = kNoHit;
+    for (const Primitive &q : primitives_) {
+        double d = kNoHit;
+        if (q.kind == 0) d = std::abs((p - q.sphere.centre).norm() - q.sphere.radius);
+        if (q.kind == 1) {
+            // Distance to a box surface from inside or outside.
+            const Eigen::Vector3d local = q.box.T_object_box.inverse() * p;
+            const Eigen::Vector3d excess = local.cwiseAbs() - q.box.half_size;
+            d = excess.maxCoeff() > 0 ? excess.cwiseMax(0.0).norm() : -excess.maxCoeff();
+        }
+        if (q.kind == 3) {
+            const Eigen::Vector3d ab = q.capsule.b - q.capsule.a;
+            const double t = std::clamp((p - q.capsule.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+            d = std::abs((p - (q.capsule.a + t * ab)).norm() - q.capsule.radius);
+        }
+        best = std::min(best, d);
+    }
+    return best;
 }
 
 amb_intrinsics kinect_camera() { return {525.0, 525.0, 319.5, 239.5, 640, 480}; }

@@ -58,6 +58,9 @@ public:
     // (seeded, so a rendering is repeatable) before the millimetre rounding.
     Rendering render(const amb_intrinsics &camera, const Eigen::Isometry3d &T_cam_object, double noise_sigma_m = 0.0,
                      unsigned seed = 1) const;
+    // Distance from a point of the object frame to the nearest surface of the scene's spheres, boxes and
+    // capsules (planes are left out: they are the background).
+    double distance_to_surface(const Eigen::Vector3d &p_object) const;
 
 private:
     struct Primitive {

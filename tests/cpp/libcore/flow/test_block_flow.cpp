@@ -33,6 +33,9 @@ TEST(BlockFlow, RefusesBadConfigsNamingWhatIsWrong) {
     EXPECT_NE(config_error(flow_config(640, 480, 33, AMB_FLOW_KERNEL_AUTO)).find("radius 33"), std::string::npos);
     EXPECT_NE(config_error(flow_config(7, 480, 8, AMB_FLOW_KERNEL_AUTO)).find("7x480"), std::string::npos);
     EXPECT_NE(config_error(flow_config(640, 480, 8, static_cast<amb_flow_kernel>(9))).find("kernel 9"), std::string::npos);
+    amb_block_flow_config negative = flow_config(640, 480, 8, AMB_FLOW_KERNEL_AUTO);
+    negative.still_margin = -1;
+    EXPECT_NE(config_error(negative).find("still_margin -1"), std::string::npos);
     EXPECT_NE(config_error(flow_config(640, 480, 8, AMB_FLOW_KERNEL_AUTO, static_cast<amb_flow_subpixel>(5)))
                   .find("subpixel 5"),
               std::string::npos);
@@ -98,6 +101,47 @@ TEST(BlockFlow, RefusesMemoryTooSmallOrMisaligned) {
     EXPECT_EQ(amb_block_flow_init(static_cast<char *>(memory) + 1, bytes, &c, &flow), AMB_E_MISALIGNED);
     EXPECT_EQ(flow, nullptr);
     std::free(memory);
+}
+
+TEST(BlockFlow, AStillMarginKeepsNoiseOnAFlatBlockFromMoving) {
+    // A flat grey wall seen twice with camera noise (the grey of the Kinect's colour noise of 2 levels
+    // per channel: 1.4 levels), and one textured patch that moves by (3, 2).
+    GreyImage a(64, 48), b(64, 48);
+    std::mt19937 random(4);
+    std::normal_distribution<double> noise(0.0, 1.4);
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+            a.at(x, y) = static_cast<std::uint8_t>(std::lround(120 + noise(random)));
+            b.at(x, y) = static_cast<std::uint8_t>(std::lround(120 + noise(random)));
+        }
+    const GreyImage patch = random_image(16, 16, 5);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) a.at(16 + x, 16 + y) = patch.at(x, y), b.at(19 + x, 18 + y) = patch.at(x, y);
+    const amb_grey_image va = a.view(), vb = b.view();
+    int moved_flat[2] = {0, 0};
+    for (int margin : {0, 64}) {
+        amb_block_flow_config c = flow_config(64, 48, 8, AMB_FLOW_KERNEL_AUTO);
+        c.still_margin = margin;
+        FlowInMemory flow(c);
+        ASSERT_EQ(flow.status, AMB_OK);
+        amb_block_flow_push(flow.handle, &va);
+        amb_block_flow_push(flow.handle, &vb);
+        const amb_block_motion *m = amb_block_flow_motions(flow.handle);
+        for (int by = 0; by < 6; ++by)
+            for (int bx = 0; bx < 8; ++bx) {
+                const bool on_patch = bx >= 2 && bx <= 3 && by >= 2 && by <= 3;
+                const amb_block_motion &block = m[by * 8 + bx];
+                if (on_patch) {
+                    EXPECT_EQ(block.search_dx, 3);
+                    EXPECT_EQ(block.search_dy, 2);
+                } else if (bx > 4 || by > 4) {
+                    const bool moved = block.search_dx != 0 || block.search_dy != 0;
+                    moved_flat[margin > 0] += moved;
+                }
+            }
+    }
+    EXPECT_GT(moved_flat[0], 5) << "without a margin, noise moves flat blocks anywhere";
+    EXPECT_EQ(moved_flat[1], 0);
 }
 
 TEST(BlockFlow, NoAllocationPerFrame) {
@@ -184,6 +228,41 @@ TEST(BlockFlow, SubpixelRefinementRecoversAnAnalyticShift) {
         EXPECT_LT(parabola.mean_abs, 0.15) << "shift " << shift;
         EXPECT_LT(parabola.mean_abs, integer.mean_abs) << "shift " << shift;
     }
+}
+
+// Flicker: the light dims by 20% between two frames of a low-contrast texture moved by (2, 1). Matched
+// as they are, the dimmed frame's offset outweighs the texture and blocks go astray; scaled back to the
+// first frame's brightness, every block finds the shift again.
+TEST(BlockFlow, NormalisingBrightnessKeepsFlickerFromMovingBlocks) {
+    const RandomField texture(5);
+    GreyImage a(160, 120), b(160, 120);
+    for (int y = 0; y < 120; ++y)
+        for (int x = 0; x < 160; ++x) {
+            a.at(x, y) = static_cast<std::uint8_t>(std::lround(128 + 0.2 * (texture(x, y) - 128)));
+            b.at(x, y) = static_cast<std::uint8_t>(std::lround(0.8 * (128 + 0.2 * (texture(x - 2, y - 1) - 128))));
+        }
+    const amb_grey_image va = a.view(), vb = b.view();
+    int found[2] = {0, 0}, interior = 0;
+    for (int normalise : {0, 1}) {
+        amb_block_flow_config c = flow_config(160, 120, 4, AMB_FLOW_KERNEL_AUTO);
+        c.normalise_brightness = normalise;
+        FlowInMemory flow(c);
+        ASSERT_EQ(flow.status, AMB_OK);
+        ASSERT_EQ(amb_block_flow_push(flow.handle, &va), AMB_OK);
+        ASSERT_EQ(amb_block_flow_push(flow.handle, &vb), AMB_OK);
+        interior = 0;
+        for (int by = 1; by < 14; ++by)
+            for (int bx = 1; bx < 19; ++bx, ++interior) {
+                const amb_block_motion &m = amb_block_flow_motions(flow.handle)[by * 20 + bx];
+                found[normalise] += m.search_dx == 2 && m.search_dy == 1;
+            }
+    }
+    std::printf("blocks finding the shift: %d of %d as given, %d normalised\n", found[0], interior, found[1]);
+    EXPECT_LT(found[0], interior * 3 / 4);
+    EXPECT_EQ(found[1], interior);
+    amb_block_flow_config bad = flow_config(160, 120, 4, AMB_FLOW_KERNEL_AUTO);
+    bad.normalise_brightness = 2;
+    EXPECT_NE(config_error(bad).find("normalise_brightness 2"), std::string::npos);
 }
 
 TEST(GreyFromRgb, WeighsTheChannelsAsBt601) {

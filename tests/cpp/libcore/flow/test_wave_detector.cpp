@@ -2,6 +2,7 @@
 // blocks matching in x and y, the largest connected set as the hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -181,6 +182,75 @@ TEST(WaveDetector, TheCorrelationCurveIsEquation4_5AgainstEachDelayedSine) {
     // The velocity is a cosine: the best match is the sine delayed by about a quarter period minus the lag.
     const int delay = amb_wave_best_delay_x(wave.handle)[block];
     EXPECT_NEAR(delay, kDelays * (0.75 + 0.1), 1.5);
+}
+
+// The running mean of a series over 2 half + 1 frames, fewer at its ends, computed directly.
+std::vector<double> reference_running_mean(const std::vector<double> &series, int half) {
+    std::vector<double> out;
+    for (int i = 0; i < int(series.size()); ++i) {
+        double sum = 0;
+        int count = 0;
+        for (int k = std::max(0, i - half); k <= std::min(int(series.size()) - 1, i + half); ++k) sum += series[k], ++count;
+        out.push_back(sum / count);
+    }
+    return out;
+}
+
+TEST(WaveDetector, ARunningMeanLiftsAWeakWaveOutOfMatchingNoise) {
+    // One block waves with 0.4 px against matching noise of 0.5 px per frame: rho ~ sqrt(0.048 / 0.298)
+    // ~ 0.4 as measured; the mean over 5 frames keeps 95% of the 1 Hz wave and a fifth of the noise's
+    // power, rho ~ sqrt(0.043 / 0.093) ~ 0.68.
+    std::mt19937 random(6);
+    std::normal_distribution<double> noise(0.0, 0.5);
+    std::vector<double> series_x, series_y, times;
+    for (int i = 0; i < kFrames; ++i) {
+        const double t = i / kRate, v = wave_velocity(t, 1.0, 0.5, 3.0, 0.4, 0.0);
+        series_x.push_back(float(v + noise(random)));
+        series_y.push_back(float(-v + noise(random)));
+        times.push_back(t);
+    }
+    const amb_wave_signal signal = wave_signal();
+    float raw[2] = {0, 0}, smoothed[2] = {0, 0};
+    for (int smoothing : {0, 5}) {
+        amb_wave_config config = wave_config();
+        config.smoothing_frames = smoothing;
+        WaveInMemory wave(config);
+        ASSERT_EQ(wave.status, AMB_OK);
+        std::vector<amb_block_motion> motions(kBlocksX * kBlocksY, amb_block_motion{0, 0, 0, 0, 0});
+        for (int i = 0; i < kFrames; ++i) {
+            motions[0].dx = float(series_x[i]);
+            motions[0].dy = float(series_y[i]);
+            ASSERT_EQ(amb_wave_add_motion(wave.handle, motions.data(), int(motions.size()), times[i]), AMB_OK);
+        }
+        amb_wave_detection detection{};
+        ASSERT_EQ(amb_wave_detect(wave.handle, &signal, &detection), AMB_OK);
+        float *out = smoothing ? smoothed : raw;
+        out[0] = amb_wave_ncc_x(wave.handle)[0];
+        out[1] = amb_wave_ncc_y(wave.handle)[0];
+        // The curve against delay is Eq. 4.5 on the running mean, computed here from its definition.
+        std::vector<float> curve_x(kDelays), curve_y(kDelays);
+        ASSERT_EQ(amb_wave_ncc_curve(wave.handle, &signal, 0, curve_x.data(), curve_y.data()), AMB_OK);
+        const std::vector<double> mean_x = reference_running_mean(series_x, smoothing / 2);
+        for (int k = 0; k < kDelays; ++k) {
+            std::vector<double> delayed;
+            for (double t : times) {
+                const double s = t - 0.5;
+                delayed.push_back(s >= 0 && s <= 3.0 ? std::sin(2 * kPi * (s - k / (1.0 * kDelays))) : 0.0);
+            }
+            EXPECT_NEAR(curve_x[k], reference_ncc(delayed, mean_x), 1e-4) << "smoothing " << smoothing << " delay " << k;
+        }
+    }
+    for (int c = 0; c < 2; ++c) {
+        EXPECT_LT(raw[c], 0.52) << "component " << c << ": the noise alone defeats lambda_hand";
+        EXPECT_GT(smoothed[c], 0.6) << "component " << c;
+    }
+    amb_wave_config bad = wave_config();
+    bad.smoothing_frames = 4;
+    char why[AMB_ERROR_TEXT_BYTES];
+    EXPECT_EQ(amb_wave_check_config(&bad, why, sizeof why), AMB_E_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(why).find("smoothing_frames 4"), std::string::npos);
+    bad.smoothing_frames = 33;
+    EXPECT_EQ(amb_wave_check_config(&bad, why, sizeof why), AMB_E_INVALID_ARGUMENT);
 }
 
 TEST(WaveDetector, StillBlocksCorrelateZeroAndTheEpisodeHasAFixedCapacity) {

@@ -2,6 +2,7 @@
 // accuracy, the z-buffer, outlier rejection, lost and not-converged statuses, no allocation.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -125,7 +126,7 @@ TEST(ProjectiveIcp, ZBufferLetsTheNearestVisibleModelPointWin) {
     std::vector<float> nearest(amb_cloud_size(cloud));
     std::vector<int32_t> match(amb_cloud_size(cloud));
     const amb::ModelPose identity{Eigen::Matrix3f::Identity(), Eigen::Vector3f::Zero()};
-    const int32_t visible = amb::associate_projectively(model, identity, *cloud.handle, nearest.data(), match.data());
+    const int32_t visible = amb::associate_projectively(model, identity, *cloud.handle, nearest.data(), match.data(), nullptr);
     EXPECT_EQ(visible, 2);
     const int32_t j = amb_cloud_point_at_pixel(cloud)[240 * 640 + 320];
     ASSERT_GE(j, 0);
@@ -134,6 +135,58 @@ TEST(ProjectiveIcp, ZBufferLetsTheNearestVisibleModelPointWin) {
     int matched = 0;
     for (int32_t m : match) matched += m >= 0;
     EXPECT_EQ(matched, 1);
+}
+
+TEST(ProjectiveIcp, AssociationEqualsABruteForceZBufferForEveryStride) {
+    // The hand's model seen from a moved pose: each frame point's match must be the nearest model point that
+    // faces the camera and rounds to its pixel, found here one model point at a time in double precision.
+    TrackingScenario s;
+    const Rendering r = s.scene.render(kinect_camera(), s.moved(pose({0, 1, 0}, 0.2, {0.01, 0, 0})));
+    const amb_depth_image depth = r.depth_view();
+    ASSERT_EQ(amb_cloud_from_depth(s.cloud, &depth), AMB_OK);
+    const Eigen::Isometry3d T = s.T_start;
+    const amb::ModelPose pose{T.linear().cast<float>(), T.translation().cast<float>()};
+    const amb_oriented_points model = s.model.view();
+    const int32_t n = amb_cloud_size(s.cloud);
+    for (int32_t stride : {1, 3}) {
+        std::vector<float> nearest(n);
+        std::vector<int32_t> match(n);
+        amb::associate_projectively(model, pose, *s.cloud.handle, nearest.data(), match.data(), nullptr, stride);
+        std::vector<double> best(n, INFINITY);
+        std::vector<int32_t> expected(n, -1);
+        for (int32_t i = 0; i < model.count; i += stride) {
+            const Eigen::Vector3d p = T * Eigen::Map<const Eigen::Vector3f>(model.positions + 3 * i).cast<double>();
+            const Eigen::Vector3d normal = T.linear() * Eigen::Map<const Eigen::Vector3f>(model.normals + 3 * i).cast<double>();
+            if (normal.dot(-p) <= 0 || p.z() <= 0) continue;
+            const double u = 525.0 * p.x() / p.z() + 319.5, v = 525.0 * p.y() / p.z() + 239.5;
+            const int pu = int(std::floor(u + 0.5)), pv = int(std::floor(v + 0.5));
+            if (pu < 0 || pv < 0 || pu >= 640 || pv >= 480) continue;
+            const int32_t j = amb_cloud_point_at_pixel(s.cloud)[pv * 640 + pu];
+            if (j >= 0 && p.z() < best[j]) best[j] = p.z(), expected[j] = i;
+        }
+        int differ = 0, matched = 0;
+        for (int32_t j = 0; j < n; ++j) differ += match[j] != expected[j], matched += expected[j] >= 0;
+        ASSERT_GT(matched, 4000 / stride);
+        // Float against double may round a point lying on a pixel's edge to the other pixel: at most 0.1%.
+        EXPECT_LE(differ, matched / 1000 + 1) << "stride " << stride;
+    }
+}
+
+TEST(ProjectiveIcp, TheCoarsePhaseEndsAtTheSameEstimate) {
+    TrackingScenario s;
+    const Eigen::Isometry3d truth = s.moved(pose({0.2, 1, 0}, 0.04, {0.006, -0.003, 0.004}));
+    const Rendering r = s.scene.render(kinect_camera(), truth, 0.00137, 9);
+    amb_icp_result fine, coarse;
+    amb_icp_config all = hand_icp_config();
+    all.coarse_stride = 1;
+    s.icp = make_icp(all);
+    ASSERT_EQ(s.align_with(r, s.T_start, fine), AMB_OK);
+    s.icp = make_icp();  // coarse_stride 4
+    ASSERT_EQ(s.align_with(r, s.T_start, coarse), AMB_OK);
+    const Eigen::Isometry3d a = RowMajor(fine.T_cam_model).isometry(), b = RowMajor(coarse.T_cam_model).isometry();
+    EXPECT_LT(1000 * translation_error_m(a, b), 0.05);
+    EXPECT_LT(rotation_error_deg(a, b), 0.02);
+    EXPECT_LT(1000 * translation_error_m(b, truth), 0.5);
 }
 
 TEST(ProjectiveIcp, RejectsAnOccluderByDistance) {
@@ -147,26 +200,25 @@ TEST(ProjectiveIcp, RejectsAnOccluderByDistance) {
     ASSERT_EQ(s.align_with(r, s.T_start, result), AMB_OK);
     const Eigen::Isometry3d got = RowMajor(result.T_cam_model).isometry();
     EXPECT_LT(1000 * translation_error_m(got, truth), 0.5);
-    // Accepting every pair lets the ball pull the estimate away.
+    // Accepting every pair lets the ball pull the estimate away (converged or not).
     amb_icp_config loose = hand_icp_config();
     loose.max_distance_m = 1.0;
     loose.max_normal_angle_rad = M_PI;
     s.icp = make_icp(loose);
-    ASSERT_EQ(s.align_with(r, s.T_start, result), AMB_OK);
+    s.align_with(r, s.T_start, result);
     EXPECT_GT(1000 * translation_error_m(RowMajor(result.T_cam_model).isometry(), truth), 1.0);
 }
 
 TEST(ProjectiveIcp, RejectsPairsWhoseNormalsDisagree) {
-    // The hand, and a model of it whose flat parts (normals along the view axis) have normals tilted by
+    // The hand, and a model of it whose palm (normals along the object's z axis) has normals tilted by
     // 60 degrees: with a 45-degree limit exactly those pairs are outliers.
     TrackingScenario s;
     Model tilted = s.model;
     const Eigen::Matrix3f tilt = Eigen::AngleAxisf(float(60 * M_PI / 180), Eigen::Vector3f::UnitX()).toRotationMatrix();
-    const Eigen::Vector3f view_axis = (s.T_start.linear().transpose() * Eigen::Vector3d(0, 0, -1)).cast<float>();
     int32_t flat = 0;
     for (std::size_t i = 0; i < tilted.normals.size(); i += 3) {
         Eigen::Map<Eigen::Vector3f> n(&tilted.normals[i]);
-        if (n.dot(view_axis) < std::cos(10 * M_PI / 180)) continue;
+        if (std::abs(n.z()) < std::cos(10 * M_PI / 180)) continue;
         n = tilt * n;
         ++flat;
     }

@@ -1,0 +1,43 @@
+// cloud.hpp: the Python DepthCloud, shared by the bindings of the modules that read clouds (icp, surfel).
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <vector>
+
+#include "aligned_memory.hpp"
+#include "amb/amb.h"
+
+namespace amb::py {
+
+class PyDepthCloud {
+public:
+    explicit PyDepthCloud(const amb_cloud_config &config);
+
+    // depth: uint16 (height, width) millimetres; rgb: None or uint8 (height, width, 3); box: None or a
+    // CloudBox. Returns the number of points.
+    int from_frame(const ::pybind11::array_t<uint16_t, ::pybind11::array::c_style> &depth, const ::pybind11::object &rgb,
+                   const ::pybind11::object &box);
+    double depth_quantile(const ::pybind11::array_t<uint16_t, ::pybind11::array::c_style> &depth,
+                          const amb_pixel_rect &rect, double fraction);
+
+    const amb_cloud *handle() const { return cloud_; }
+    const amb_cloud_config &config() const { return config_; }
+    std::size_t memory_bytes() const { return memory_.size(); }
+
+private:
+    amb_cloud_config config_;
+    AlignedMemory memory_;
+    amb_cloud *cloud_ = nullptr;
+};
+
+// A read-only view of n rows of `columns` values of T owned by `owner` (no copy).
+template <class T>
+::pybind11::array rows_view(const T *data, int32_t n, int columns, const ::pybind11::object &owner) {
+    std::vector<::pybind11::ssize_t> shape{static_cast<::pybind11::ssize_t>(n)};
+    if (columns > 1) shape.push_back(columns);
+    return ::pybind11::array_t<T>(shape, data, owner);
+}
+
+}  // namespace amb::py

@@ -1,0 +1,186 @@
+// epos.cpp: the EPOS path for the harness's simulated robot (Sec. 3.2.1): EposRobot, the CANopen master,
+// drives one simulated EPOS per joint over a socketpair in simulated time, and the nodes' motors are the
+// joints of a joint model written in Python (the MuJoCo world: harness/amb_harness/epos_sim_robot.py).
+//
+// A joint model has positions_at(time_s) -> angles (one per joint, radians, the encoder's frame) and
+// move(joint, target_rad, speed_rad_s); see firmware_host/epos/joint_model_motors.hpp for when each
+// takes effect. An exception in the model is kept, and every later call of the robot fails with it.
+//
+// SimulatedEposRobot is an amb_core.Robot: the behaviours of host.cpp drive it as the C++ Robot it is.
+// Everything runs with the GIL held, since the bus calls back into the model every simulated step.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "amb/host/robot.hpp"
+#include "amb/host/robot_config.hpp"
+#include "epos/simulated_epos_robot.hpp"
+
+namespace py = pybind11;
+
+namespace amb::py {
+namespace {
+
+using host::Status;
+
+class PythonJointModel : public host::epos::JointModel {
+public:
+    PythonJointModel(::py::object impl, std::size_t joints) : impl_(std::move(impl)), joints_(joints) {}
+
+    bool positions_at(double time_s, double *angles_rad) override {
+        if (!error_.empty()) return false;
+        try {
+            const auto angles = impl_.attr("positions_at")(time_s).cast<std::vector<double>>();
+            if (angles.size() != joints_) {
+                error_ = "positions_at gave " + std::to_string(angles.size()) + " angles for " + std::to_string(joints_) + " joints";
+                return false;
+            }
+            std::copy(angles.begin(), angles.end(), angles_rad);
+        } catch (const ::py::error_already_set &e) {
+            error_ = std::string("positions_at: ") + e.what();
+            return false;
+        } catch (const ::py::cast_error &e) {
+            error_ = std::string("positions_at must give a sequence of floats: ") + e.what();
+            return false;
+        }
+        return true;
+    }
+
+    bool move(std::size_t joint, double target_rad, double speed_rad_s) override {
+        if (!error_.empty()) return false;
+        try {
+            impl_.attr("move")(joint, target_rad, speed_rad_s);
+        } catch (const ::py::error_already_set &e) {
+            error_ = std::string("move: ") + e.what();
+            return false;
+        }
+        return true;
+    }
+
+    const std::string &error() const { return error_; }
+
+private:
+    ::py::object impl_;
+    std::size_t joints_;
+    std::string error_;  // the first failure of the model
+};
+
+void raise(const Status &status) {
+    if (status) return;
+    if (status.code() == Status::Code::out_of_limits || status.code() == Status::Code::invalid_argument)
+        throw ::py::value_error(status.message());
+    throw std::runtime_error(status.message());
+}
+
+host::RobotConfig robot_config(const std::string &description) {
+    host::RobotConfig config;
+    raise(host::load_robot_config(description, config));
+    return config;
+}
+
+// EposRobot over simulated nodes driving the model's joints; every call fails once the model has failed.
+class SimulatedEposRobot : public host::Robot {
+public:
+    SimulatedEposRobot(const host::RobotConfig &config, ::py::object joint_model)
+        : model_(std::move(joint_model), config.joints.size()) {
+        host::epos::SimulatedEposRobotOptions options;
+        options.joint_model = &model_;
+        raise(host::epos::SimulatedEposRobot::create(config, options, rig_));
+    }
+
+    Status start() { return checked(rig_->robot->start()); }
+    Status recover() { return checked(rig_->robot->recover()); }
+    Status run_until(double time_s) {
+        rig_->robot->run_until(time_s);
+        return checked(Status::ok());
+    }
+    double now_s() { return rig_->now_s(); }
+    host::epos::EposRobot &epos() { return *rig_->robot; }
+
+    std::size_t joint_count() const override { return rig_->robot->joint_count(); }
+    std::string joint_name(std::size_t joint) const override { return rig_->robot->joint_name(joint); }
+    Status command_positions(const double *targets_rad, const double *max_speeds_rad_s) override {
+        return checked(rig_->robot->command_positions(targets_rad, max_speeds_rad_s));
+    }
+    Status read_positions(double *positions_rad, double *time_s) override {
+        return checked(rig_->robot->read_positions(positions_rad, time_s));
+    }
+    Status wait_until_settled(double timeout_s) override { return checked(rig_->robot->wait_until_settled(timeout_s)); }
+
+private:
+    Status checked(Status status) const {
+        if (!model_.error().empty())
+            return Status::error(Status::Code::device_error, "the simulated robot's joint model failed: " + model_.error());
+        return status;
+    }
+
+    PythonJointModel model_;
+    std::unique_ptr<host::epos::SimulatedEposRobot> rig_;
+};
+
+void check_per_joint(const host::Robot &robot, const std::vector<double> &values, const char *what) {
+    if (values.size() != robot.joint_count())
+        throw ::py::value_error(std::string(what) + ": expected " + std::to_string(robot.joint_count()) +
+                                " values (one per joint), got " + std::to_string(values.size()));
+}
+
+::py::dict statistics_dict(const host::epos::EposRobotStatistics &s) {
+    ::py::dict d;
+    d["cycles"] = s.cycles, d["syncs"] = s.syncs, d["frames_sent"] = s.frames_sent;
+    d["frames_received"] = s.frames_received, d["malformed_frames"] = s.malformed_frames;
+    d["error_frames"] = s.error_frames, d["emergencies"] = s.emergencies;
+    d["refused_targets"] = s.refused_targets, d["send_failures"] = s.send_failures;
+    return d;
+}
+
+}  // namespace
+
+void bind_epos(::py::module_ &m) {
+    ::py::class_<host::Robot>(m, "Robot", "A robot implemented in C++ (firmware_host/include/amb/host/robot.hpp)");
+
+    ::py::class_<SimulatedEposRobot, host::Robot>(
+        m, "SimulatedEposRobot",
+        "EposRobot (the CANopen master) over simulated EPOS nodes on a socketpair, in simulated time; the nodes' "
+        "motors are the joints of joint_model (positions_at(time_s) -> angles, move(joint, target_rad, speed_rad_s))")
+        .def(::py::init([](const std::string &description, ::py::object joint_model) {
+                 return std::make_unique<SimulatedEposRobot>(robot_config(description), std::move(joint_model));
+             }),
+             ::py::arg("description"), ::py::arg("joint_model"),
+             "description: the robot description (TOML) whose joints the nodes drive")
+        .def("start", [](SimulatedEposRobot &r) { raise(r.start()); },
+             "NMT, SDO configuration, PDOs and the CiA 402 state machine of every node; raises naming what failed")
+        .def("recover", [](SimulatedEposRobot &r) { raise(r.recover()); }, "after a halt: reset faults, enable again")
+        .def("run_until", [](SimulatedEposRobot &r, double time_s) { raise(r.run_until(time_s)); }, ::py::arg("time_s"),
+             "serves the bus until simulated time reaches time_s (the joint model moves on with it)")
+        .def("now_s", &SimulatedEposRobot::now_s, "the simulated time of the bus, seconds")
+        .def("joint_count", &SimulatedEposRobot::joint_count)
+        .def("joint_name", &SimulatedEposRobot::joint_name, ::py::arg("joint"))
+        .def("command_positions",
+             [](SimulatedEposRobot &r, const std::vector<double> &targets, const std::vector<double> &speeds) {
+                 check_per_joint(r, targets, "targets_rad");
+                 check_per_joint(r, speeds, "max_speeds_rad_s");
+                 raise(r.command_positions(targets.data(), speeds.data()));
+             },
+             ::py::arg("targets_rad"), ::py::arg("max_speeds_rad_s"),
+             "starts a move of every joint; raises ValueError for a target outside the allowed range")
+        .def("read_positions",
+             [](SimulatedEposRobot &r) {
+                 std::vector<double> positions(r.joint_count());
+                 double time_s = 0.0;
+                 raise(r.read_positions(positions.data(), &time_s));
+                 return std::make_tuple(positions, time_s);
+             },
+             "(joint angles from the latest TPDOs, the time they were measured)")
+        .def("wait_until_settled", [](SimulatedEposRobot &r, double timeout_s) { raise(r.wait_until_settled(timeout_s)); },
+             ::py::arg("timeout_s"), "serves the bus until every joint has reached its target; raises on timeout or halt")
+        .def_property_readonly("halted", [](SimulatedEposRobot &r) { return r.epos().halted(); })
+        .def_property_readonly("halt_reason", [](SimulatedEposRobot &r) { return r.epos().halt_reason(); })
+        .def("statistics", [](SimulatedEposRobot &r) { return statistics_dict(r.epos().statistics()); },
+             "what the master has done: cycles, SYNCs, frames sent and received, ...");
+}
+
+}  // namespace amb::py

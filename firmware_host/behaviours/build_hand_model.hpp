@@ -1,0 +1,50 @@
+// build_hand_model.hpp: BuildHandModel and TrackHand (Sec. 4.2.3, 4.2.3.3) over a Robot and a Camera.
+//
+// BuildHandModel starts from the centred pose with the hand's 2D box: it makes the first frame the model,
+// then turns the wrist slowly to +turn, to -turn and back (2 x turn of the wrist seen, a frame about every
+// degree at the default speed), tracking every frame and merging every phi_model. Only the wrist moves;
+// the robot refuses any target outside its limits. TrackHand is then the HandPoseSource the other
+// behaviours use: each next() grabs a frame and tracks the hand in it.
+#pragma once
+
+#include <cstddef>
+
+#include "amb/host/camera.hpp"
+#include "amb/host/robot.hpp"
+#include "hand_pose_source.hpp"
+#include "hand_tracker.hpp"
+
+namespace amb::host {
+
+struct BuildHandModelConfig {
+    std::size_t wrist_joint = 0;           // the joint that turns the hand in front of the camera
+    double turn_rad = 3.14159265358979323846 / 2;  // each way from the centred pose
+    double speed_rad_s = 0.52;             // about a degree per frame at 30 Hz
+    double arrived_rad = 0.002;            // the wrist is at its target within this
+    double frame_timeout_s = 1.0;
+    int max_frames = 5000;                 // gives up after this many frames
+};
+
+struct BuildHandModelReport {
+    int frames = 0;
+    int merges = 0;
+    int lost_frames = 0;
+    double seconds = 0;  // on the camera's clock, first frame to last
+};
+
+Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, const amb_pixel_rect &hand_rect,
+                        const BuildHandModelConfig &config, BuildHandModelReport &report);
+
+class TrackHand : public HandPoseSource {
+public:
+    TrackHand(Camera &camera, HandTracker &tracker, double frame_timeout_s = 1.0)
+        : camera_(camera), tracker_(tracker), frame_timeout_s_(frame_timeout_s) {}
+    Status next(HandObservation &observation) override;
+
+private:
+    Camera &camera_;
+    HandTracker &tracker_;
+    double frame_timeout_s_;
+};
+
+}  // namespace amb::host

@@ -1,0 +1,75 @@
+// centre_hand.cpp: the loop of Algorithm 1 over LocateHandWithWave, BuildJacobian and Eq. 4.7.
+#include "centre_hand.hpp"
+
+#include <cmath>
+
+namespace amb::host {
+
+Status CentreHand::create(const CentreHandConfig &config, std::unique_ptr<CentreHand> &out) {
+    if (!(config.gain > 0) || !(config.epsilon_hand_px > 0) || config.max_iterations < 0 || !(config.max_step_rad > 0))
+        return Status::error(Status::Code::invalid_argument,
+                             "centre hand: gain, epsilon_hand_px and max_step_rad must be > 0, max_iterations >= 0");
+    std::unique_ptr<CentreHand> made(new CentreHand(config));
+    if (Status s = LocateHandWithWave::create(config.locate, made->locate_); !s) return s;
+    if (Status s = BuildJacobian::create(config.jacobian, made->build_jacobian_); !s) return s;
+    out = std::move(made);
+    return Status::ok();
+}
+
+Status CentreHand::run(Robot &robot, Camera &camera, CentringResult &result) {
+    result = CentringResult();
+    const amb_intrinsics &k = config_.jacobian.camera;
+    const double centre_u = k.cx, centre_v = k.cy;  // x_c
+    HandLocation location;
+    if (Status s = locate_->locate(robot, camera, location); !s) return s;
+    result.locations.push_back(location);
+    for (int iteration = 0;; ++iteration) {
+        if (location.outcome != HandLocationOutcome::found) {
+            result.reason = "the hand was not found: " + location.reason;
+            return Status::ok();
+        }
+        const double distance = std::hypot(centre_u - location.x, centre_v - location.y);
+        if (distance <= config_.epsilon_hand_px) {
+            result.centred = true;
+            result.reason = "the hand is within epsilon_hand of the centre";
+            return Status::ok();
+        }
+        if (iteration == config_.max_iterations) {
+            result.reason = "max_iterations reached";
+            return Status::ok();
+        }
+        CentringIteration pass;
+        if (Status s = build_jacobian_->build(robot, camera, location, pass.jacobian); !s) return s;
+        pass.u = pass.jacobian.u;
+        pass.v = pass.jacobian.v;
+
+        std::vector<double> positions(robot.joint_count());
+        double now;
+        if (Status s = robot.read_positions(positions.data(), &now); !s) return s;
+        CentringStepInput input;
+        input.jacobian = pass.jacobian.columns;
+        input.error_u = centre_u - pass.u;
+        input.error_v = centre_v - pass.v;
+        input.gain = config_.gain;
+        input.max_step_rad = config_.max_step_rad;
+        for (std::size_t j : config_.jacobian.joints) {
+            input.positions.push_back(positions[j]);
+            input.limits.push_back(config_.jacobian.limits[j]);
+        }
+        pass.step = centring_step(input);
+        std::vector<double> targets = positions;
+        for (std::size_t i = 0; i < config_.jacobian.joints.size(); ++i) targets[config_.jacobian.joints[i]] += pass.step.step_rad[i];
+        for (std::size_t j = 0; j < targets.size(); ++j)
+            if (!config_.jacobian.limits[j].contains(targets[j]))
+                return Status::error(Status::Code::out_of_limits, "centre hand: the step would take " + robot.joint_name(j) +
+                                                                      " out of its limits");
+        if (Status s = robot.command_positions(targets.data(), config_.jacobian.max_speeds_rad_s.data()); !s) return s;
+        if (Status s = robot.wait_until_settled(20.0); !s) return s;
+        result.iterations.push_back(pass);
+
+        if (Status s = locate_->locate(robot, camera, location); !s) return s;
+        result.locations.push_back(location);
+    }
+}
+
+}  // namespace amb::host

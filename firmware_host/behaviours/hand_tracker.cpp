@@ -1,0 +1,138 @@
+// hand_tracker.cpp: start, track and merge over libcore's cloud, icp and surfel components.
+#include "hand_tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "amb/cloud/rigid_transform.hpp"
+
+namespace amb::host {
+namespace {
+
+Status libcore_failure(const char *what, int status, const char *why) {
+    return Status::error(Status::Code::fault, std::string(what) + ": " + amb_status_name(status) + ": " + why);
+}
+
+}  // namespace
+
+HandTrackerConfig hand_tracker_defaults(const amb_intrinsics &camera, double min_depth_m, double max_depth_m) {
+    HandTrackerConfig c;
+    const int32_t pixels = camera.width * camera.height;
+    c.cloud.max_points = pixels;
+    c.cloud.camera = camera;
+    c.cloud.min_depth_m = min_depth_m;
+    c.cloud.max_depth_m = max_depth_m;
+    c.cloud.max_depth_step_m = 0.02;
+    c.cloud.erosion_radius_px = 0;   // only the points at a discontinuity (measured best: amb eval hand-model)
+    c.cloud.normal_smoothing_px = 1;
+    c.icp.max_points = pixels;
+    c.icp.camera = camera;
+    c.icp.max_iterations = 30;
+    c.icp.max_distance_m = 0.02;
+    c.icp.max_normal_angle_rad = 45.0 * M_PI / 180.0;
+    c.icp.converged_rotation_rad = 1e-4;
+    c.icp.converged_translation_m = 2e-5;
+    c.icp.min_inliers = 100;
+    c.icp.min_inlier_fraction = 0.2;
+    c.icp.subpixel_matching = 1;
+    c.icp.model_normals = 1;
+    c.icp.coarse_stride = 4;
+    c.surfels.capacity = 65536;
+    c.surfels.max_points = pixels;
+    c.surfels.camera = camera;
+    c.surfels.d_max_m = 0.01;  // Sec. 4.2.3.2
+    return c;
+}
+
+Status HandTracker::make(const HandTrackerConfig &config, std::unique_ptr<HandTracker> &out) {
+    std::unique_ptr<HandTracker> tracker(new HandTracker(config));
+    if (Status s = tracker->cloud_.create(config.cloud, amb_cloud_check_config, amb_cloud_bytes_required, amb_cloud_init, "depth cloud"); !s)
+        return s;
+    if (Status s = tracker->icp_.create(config.icp, amb_icp_check_config, amb_icp_bytes_required, amb_icp_init, "ICP"); !s)
+        return s;
+    if (Status s = tracker->model_.create(config.surfels, amb_surfel_model_check_config, amb_surfel_model_bytes_required,
+                                          amb_surfel_model_init, "surfel model");
+        !s)
+        return s;
+    if (!(config.phi_model_rad > 0)) return Status::error(Status::Code::invalid_argument, "phi_model_rad must be > 0");
+    out = std::move(tracker);
+    return Status::ok();
+}
+
+Status HandTracker::cloud_of(const Frame &frame, const amb_cloud_box *box) {
+    if (!frame.depth_mm) return Status::error(Status::Code::invalid_argument, "the frame has no depth image");
+    const amb_depth_image depth{frame.depth_mm, frame.width, frame.height, frame.width};
+    const amb_rgb_image rgb{frame.rgb, frame.width, frame.height, 3 * frame.width};
+    const int status = amb_cloud_from_frame(cloud_.handle, &depth, frame.rgb ? &rgb : nullptr, box);
+    return status == AMB_OK ? Status::ok() : libcore_failure("depth cloud", status, amb_cloud_last_error(cloud_.handle));
+}
+
+Status HandTracker::start(const Frame &frame, const amb_pixel_rect &hand_rect) {
+    if (!frame.depth_mm) return Status::error(Status::Code::invalid_argument, "the frame has no depth image");
+    const amb_intrinsics &k = config_.cloud.camera;
+    const int pad = config_.rect_padding_px;
+    const amb_pixel_rect rect{std::max(hand_rect.u_min - pad, 0), std::max(hand_rect.v_min - pad, 0),
+                              std::min(hand_rect.u_max + pad, k.width - 1), std::min(hand_rect.v_max + pad, k.height - 1)};
+    const amb_depth_image depth{frame.depth_mm, frame.width, frame.height, frame.width};
+    double near_m = 0;
+    int status = amb_cloud_depth_quantile(cloud_.handle, &depth, &rect, config_.near_quantile, &near_m);
+    if (status != AMB_OK) return libcore_failure("the hand's depth", status, amb_cloud_last_error(cloud_.handle));
+    status = amb_cloud_box_from_rect(&k, &rect, near_m - config_.near_margin_m, &box_);
+    if (status != AMB_OK)
+        return Status::error(Status::Code::invalid_argument, "the hand box is empty or outside the image");
+    T_model_box_ = amb::transform_from_row_major(box_.T_cam_box);  // the model frame is this frame's camera frame
+    T_cam_model_ = at_last_merge_ = Eigen::Matrix4d::Identity();
+    if (Status s = cloud_of(frame, &box_); !s) return s;
+    double identity[16];
+    amb::transform_to_row_major(T_cam_model_, identity);
+    status = amb_surfel_model_start(model_.handle, cloud_.handle, identity, nullptr);
+    if (status != AMB_OK) return libcore_failure("surfel model", status, amb_surfel_model_last_error(model_.handle));
+    merges_ = 0;
+    started_ = true;
+    return Status::ok();
+}
+
+Status HandTracker::track(const Frame &frame, HandObservation &observation) {
+    if (!started_) return Status::error(Status::Code::invalid_argument, "track before start");
+    // Sec. 4.2.3: the box moves with the tracked hand.
+    amb::transform_to_row_major(T_cam_model_ * T_model_box_, box_.T_cam_box);
+    if (Status s = cloud_of(frame, &box_); !s) return s;
+    double guess[16];
+    amb::transform_to_row_major(T_cam_model_, guess);
+    const amb_oriented_points surfels = amb_surfel_model_points(model_.handle);
+    amb_icp_result result;
+    const int status = amb_icp_align(icp_.handle, &surfels, cloud_.handle, guess, &result);
+    if (status != AMB_OK && status != AMB_E_LOST && status != AMB_E_NOT_CONVERGED)
+        return libcore_failure("ICP", status, amb_icp_last_error(icp_.handle));
+    last_alignment_ = result;
+    observation.time_s = frame.time_s;
+    observation.visible = status != AMB_E_LOST;
+    if (observation.visible) T_cam_model_ = amb::transform_from_row_major(result.T_cam_model);
+    amb::transform_to_row_major(T_cam_model_, observation.T_cam_hand.data());
+    return Status::ok();
+}
+
+Status HandTracker::merge_if_turned(bool &merged) {
+    merged = false;
+    if (!started_) return Status::error(Status::Code::invalid_argument, "merge before start");
+    // Sec. 4.2.3.2: a merge every phi_model of rotation since the last.
+    const Eigen::Matrix4d turn = amb::rigid_inverse(at_last_merge_) * T_cam_model_;
+    if (amb::rotation_angle(turn) < config_.phi_model_rad) return Status::ok();
+    if (Status s = merge(); !s) return s;
+    merged = true;
+    return Status::ok();
+}
+
+Status HandTracker::merge() {
+    if (!started_) return Status::error(Status::Code::invalid_argument, "merge before start");
+    double pose[16];
+    amb::transform_to_row_major(T_cam_model_, pose);
+    const int status = amb_surfel_model_merge(model_.handle, cloud_.handle, pose, nullptr);
+    if (status != AMB_OK) return libcore_failure("surfel model", status, amb_surfel_model_last_error(model_.handle));
+    at_last_merge_ = T_cam_model_;
+    ++merges_;
+    return Status::ok();
+}
+
+}  // namespace amb::host

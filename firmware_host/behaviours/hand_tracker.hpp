@@ -1,0 +1,71 @@
+// hand_tracker.hpp: the hand's model and its tracking over one camera (Sec. 4.2.3): libcore's depth cloud
+// (box filter, erosion, normals), projective ICP and surfel model, with their memory.
+//
+// start() places the 3D box from the 2D hand box (its near face at a low quantile of the depths inside
+// the box, less a margin) and makes the first frame's cloud the model; the model's frame is the camera
+// frame of that first frame. track() filters each frame with the box moved by the tracked pose and aligns
+// the model with it; merge_if_turned() merges the aligned cloud once the model has turned by phi_model
+// since the last merge (Sec. 4.2.3.2). After make(), nothing allocates.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "amb/amb.h"
+#include "amb/host/camera.hpp"
+#include "hand_pose_source.hpp"
+#include "libcore_component.hpp"
+
+namespace amb::host {
+
+struct HandTrackerConfig {
+    amb_cloud_config cloud{};
+    amb_icp_config icp{};
+    amb_surfel_model_config surfels{};
+    double phi_model_rad = 5.0 * 3.14159265358979323846 / 180.0;
+    int rect_padding_px = 10;     // the 2D hand box grows by this much before the 3D box is made
+    double near_quantile = 0.02;  // the hand's nearest depth: this quantile of the readings in its box ...
+    double near_margin_m = 0.01;  // ... less this margin
+};
+
+// The configuration measured best by amb eval hand-model and amb eval tracking, for a camera.
+HandTrackerConfig hand_tracker_defaults(const amb_intrinsics &camera, double min_depth_m, double max_depth_m);
+
+class HandTracker {
+public:
+    static Status make(const HandTrackerConfig &config, std::unique_ptr<HandTracker> &out);
+
+    Status start(const Frame &frame, const amb_pixel_rect &hand_rect);
+    // observation.visible is false when the hand is lost; the pose is then kept.
+    Status track(const Frame &frame, HandObservation &observation);
+    Status merge_if_turned(bool &merged);
+    // Merges the last aligned cloud now.
+    Status merge();
+
+    amb_surfel_model *model() { return model_.handle; }
+    const amb_cloud *cloud() const { return cloud_.handle; }
+    const amb_cloud_box &box() const { return box_; }
+    const amb_icp_result &last_alignment() const { return last_alignment_; }
+    const Eigen::Matrix4d &T_cam_model() const { return T_cam_model_; }
+    // The pose the next track() starts from (a prediction, or a known pose).
+    void set_pose(const Eigen::Matrix4d &T_cam_model) { T_cam_model_ = T_cam_model; }
+    int merges() const { return merges_; }
+
+private:
+    explicit HandTracker(const HandTrackerConfig &config) : config_(config) {}
+    Status cloud_of(const Frame &frame, const amb_cloud_box *box);
+
+    HandTrackerConfig config_;
+    LibcoreComponent<amb_cloud> cloud_;
+    LibcoreComponent<amb_icp> icp_;
+    LibcoreComponent<amb_surfel_model> model_;
+    amb_cloud_box box_{};
+    Eigen::Matrix4d T_model_box_ = Eigen::Matrix4d::Identity();
+    Eigen::Matrix4d T_cam_model_ = Eigen::Matrix4d::Identity();
+    Eigen::Matrix4d at_last_merge_ = Eigen::Matrix4d::Identity();
+    amb_icp_result last_alignment_{};
+    int merges_ = 0;
+    bool started_ = false;
+};
+
+}  // namespace amb::host

@@ -1,0 +1,40 @@
+// libcore_component.hpp: a libcore component in its own aligned memory, owned by a behaviour.
+//
+// Behaviours may allocate while they set up (DESIGN.md); the component itself never allocates after.
+#pragma once
+
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include "amb/amb.h"
+#include "amb/host/status.hpp"
+
+namespace amb::host {
+
+struct FreeAligned {
+    void operator()(void *memory) const { std::free(memory); }
+};
+
+template <class Handle>
+struct LibcoreComponent {
+    std::unique_ptr<void, FreeAligned> memory;
+    Handle *handle = nullptr;
+
+    // Checks config, sizes and initialises the component; `what` names it in the message of a failure.
+    template <class Config, class Check, class Bytes, class Init>
+    Status create(const Config &config, Check check_config, Bytes bytes_required, Init init, const char *what) {
+        char why[AMB_ERROR_TEXT_BYTES];
+        if (check_config(&config, why, sizeof why) != AMB_OK)
+            return Status::error(Status::Code::invalid_argument, std::string(what) + ": " + why);
+        const std::size_t bytes = bytes_required(&config);
+        memory.reset(std::aligned_alloc(AMB_ALIGNMENT, (bytes + AMB_ALIGNMENT - 1) / AMB_ALIGNMENT * AMB_ALIGNMENT));
+        if (!memory) return Status::error(Status::Code::fault, std::string(what) + ": out of memory");
+        const int status = init(memory.get(), bytes, &config, &handle);
+        if (status != AMB_OK)
+            return Status::error(Status::Code::fault, std::string(what) + ": init failed: " + amb_status_name(status));
+        return Status::ok();
+    }
+};
+
+}  // namespace amb::host

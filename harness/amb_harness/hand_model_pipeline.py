@@ -1,0 +1,95 @@
+"""The hand model of Sec. 4.2.3 for the evals and benches: firmware_host's HandTracker (amb_core) over
+recorded simulator frames.
+
+record_wrist_turn() drives a SimWorld through the turn of Sec. 4.2.3 (from the centred pose to +90
+degrees, to -90 degrees and back: 180 degrees of the wrist seen, a frame about every degree) and keeps the
+frames with their truth, so that one recording can be replayed through trackers with different options;
+build_from_recording() replays it as firmware_host's BuildHandModel does (track every frame, merge every
+phi_model). The tracker's options are amb_core.hand_tracker_defaults() unless overridden; THESIS_METHOD
+switches off every addition beyond the thesis.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+WRIST_JOINT = "wrist_pronation"
+
+# The additions beyond the thesis, off: no normal smoothing, no sub-pixel matching, the frame's normals in
+# the point-to-plane metric, no coarse phase, no removal of unconfirmed surfels.
+THESIS_METHOD = dict(normal_smoothing_px=0, subpixel_matching=False, model_normals=False, coarse_stride=1,
+                     confirm_count=0, confirm_merges=0)
+
+
+def intrinsics(camera):
+    """amb_core.Intrinsics of a robot description's CameraSpec."""
+    import amb_core  # built by the first amb command that needs it, after this module is imported
+    return amb_core.Intrinsics(fx=camera.fx, fy=camera.fy, cx=camera.cx, cy=camera.cy, width=camera.width,
+                               height=camera.height)
+
+
+def make_tracker(camera, **options):
+    """firmware_host's HandTracker for a robot description's camera, with option overrides."""
+    import amb_core
+    return amb_core.HandTracker(intrinsics(camera), camera.depth_min_m, camera.depth_max_m, **options)
+
+
+def rotation_angle_deg(rotation):
+    return float(np.degrees(np.arccos(np.clip((np.trace(rotation) - 1.0) / 2.0, -1.0, 1.0))))
+
+
+@dataclass
+class RecordedFrame:
+    depth_mm: np.ndarray
+    rgb: np.ndarray
+    time_s: float
+    T_cam_hand: np.ndarray
+    depth_noise_free_m: np.ndarray
+
+
+def hand_rect(mask):
+    """(u_min, v_min, u_max, v_max) of a boolean mask."""
+    rows, columns = np.nonzero(mask)
+    if rows.size == 0:
+        raise ValueError("the hand is not in view")
+    return int(columns.min()), int(rows.min()), int(columns.max()), int(rows.max())
+
+
+def record_wrist_turn(world, description, speed_deg_s=30.0, keep_noise_free=False):
+    """Frames at the camera rate while the wrist turns 0 -> +90 -> -90 -> 0 degrees; returns the first
+    frame's hand rectangle (from the truth's mask, standing in for the wave detector's box) and the frames."""
+    dt = 1.0 / description.camera.rate_hz
+    wrist = description.joint_names.index(WRIST_JOINT)
+    start = world.measured_positions()
+    speeds = np.array([joint.max_speed_rad_s for joint in description.joints])
+    speeds[wrist] = np.radians(speed_deg_s)
+
+    def grab():
+        frame, truth = world.capture(), world.frame_truth()
+        return RecordedFrame(frame.depth_mm, frame.rgb, frame.time, truth.T_cam_hand,
+                             truth.depth_noise_free_m if keep_noise_free else None), truth
+
+    first, truth = grab()
+    frames = [first]
+    rect = hand_rect(truth.hand_mask)
+    for degrees in (90.0, -90.0, 0.0):
+        target = start.copy()
+        target[wrist] = start[wrist] + np.radians(degrees)
+        world.command(target, speeds)
+        while not world.is_settled():
+            world.advance(dt)
+            frames.append(grab()[0])
+    return rect, frames
+
+
+def build_from_recording(camera, rect, frames, **options):
+    """Builds the model from recorded frames; returns the tracker (its model and final pose) and the
+    tracked T_cam_model of every frame (None where lost)."""
+    tracker = make_tracker(camera, **options)
+    tracker.start(frames[0].depth_mm, frames[0].rgb, rect)
+    poses = [tracker.T_cam_model]
+    for frame in frames[1:]:
+        tracked = tracker.track(frame.depth_mm, frame.rgb, frame.time_s)
+        poses.append(tracker.T_cam_model if tracked else None)
+        if tracked:
+            tracker.merge_if_turned()
+    return tracker, poses

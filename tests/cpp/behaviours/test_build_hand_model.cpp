@@ -1,0 +1,186 @@
+// BuildHandModel and TrackHand (Sec. 4.2.3) over a Robot and a Camera that render a synthetic hand: the
+// wrist turns the hand about a known axis, so the model and the tracked poses have an analytic truth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "build_hand_model.hpp"
+#include "synthetic_depth.hpp"
+
+namespace {
+
+using amb::host::Status;
+
+// One wrist joint (and a neck joint that never moves) with a trapezoid-free, constant-speed motion.
+struct FakeWorld {
+    double time = 0, wrist = 0, target = 0, speed = 0;
+    double limit = 1.75;
+    double widest = 0;  // the largest |wrist| ever reached
+    bool hand_gone = false;
+    void advance(double dt) {
+        time += dt;
+        const double step = speed * dt;
+        wrist = std::abs(target - wrist) <= step ? target : wrist + std::copysign(step, target - wrist);
+        widest = std::max(widest, std::abs(wrist));
+    }
+};
+
+class FakeRobot : public amb::host::Robot {
+public:
+    explicit FakeRobot(FakeWorld &world) : world_(world) {}
+    std::size_t joint_count() const override { return 2; }
+    std::string joint_name(std::size_t j) const override { return j == 0 ? "neck_pan" : "wrist_pronation"; }
+    Status command_positions(const double *targets, const double *speeds) override {
+        if (std::abs(targets[1]) > world_.limit || targets[0] != 0.0)
+            return Status::error(Status::Code::out_of_limits, "wrist_pronation: target beyond the limits");
+        world_.target = targets[1], world_.speed = speeds[1];
+        return Status::ok();
+    }
+    Status read_positions(double *positions, double *time_s) override {
+        positions[0] = 0.0, positions[1] = world_.wrist, *time_s = world_.time;
+        return Status::ok();
+    }
+    Status wait_until_settled(double) override { return Status::ok(); }
+
+private:
+    FakeWorld &world_;
+};
+
+// The hand seen at 0.7 m, turned by the wrist about an axis 8 cm behind the palm's centre.
+Eigen::Isometry3d T_cam_hand(double wrist) {
+    return amb::test::pose({1, 0, 0}, 0.35, {0.0, 0.02, 0.7}) * Eigen::Translation3d(0, 0.08, 0) *
+           Eigen::AngleAxisd(wrist, Eigen::Vector3d(0, 1, 0.1).normalized()) * Eigen::Translation3d(0, -0.08, 0);
+}
+
+class FakeCamera : public amb::host::Camera {
+public:
+    explicit FakeCamera(FakeWorld &world) : world_(world) {}
+    amb_intrinsics intrinsics() const override { return amb::test::kinect_camera(); }
+    Status grab(amb::host::Frame &frame, double) override {
+        world_.advance(1.0 / 30.0);
+        amb::test::Scene scene = world_.hand_gone ? amb::test::Scene() : amb::test::hand_like_object();
+        scene.add(amb::test::Plane{{0, 0, 1}, 1.2});  // a wall behind
+        rendering_ = scene.render(intrinsics(), T_cam_hand(world_.wrist) * Eigen::Isometry3d::Identity(), 0.00137, ++frames_);
+        frame.depth_mm = rendering_.depth_mm.data();
+        frame.rgb = rendering_.rgb.data();
+        frame.width = 640, frame.height = 480, frame.time_s = world_.time, frame.index = frames_;
+        return Status::ok();
+    }
+    std::uint64_t dropped_frames() const override { return 0; }
+    const amb::test::Rendering &last() const { return rendering_; }
+
+private:
+    FakeWorld &world_;
+    amb::test::Rendering rendering_;
+    unsigned frames_ = 0;
+};
+
+amb_pixel_rect hand_rect() {
+    const amb::test::Rendering r = amb::test::hand_like_object().render(amb::test::kinect_camera(), T_cam_hand(0));
+    amb_pixel_rect rect{640, 480, -1, -1};
+    for (int v = 0; v < 480; ++v)
+        for (int u = 0; u < 640; ++u)
+            if (r.primitive[v * 640 + u] >= 0)
+                rect = {std::min(rect.u_min, u), std::min(rect.v_min, v), std::max(rect.u_max, u), std::max(rect.v_max, v)};
+    return rect;
+}
+
+std::unique_ptr<amb::host::HandTracker> tracker() {
+    std::unique_ptr<amb::host::HandTracker> t;
+    EXPECT_TRUE(amb::host::HandTracker::make(amb::host::hand_tracker_defaults(amb::test::kinect_camera(), 0.4, 4.0), t));
+    return t;
+}
+
+amb::host::BuildHandModelConfig turn_config() {
+    amb::host::BuildHandModelConfig c;
+    c.wrist_joint = 1;
+    c.turn_rad = 45 * M_PI / 180;
+    c.speed_rad_s = 90 * M_PI / 180;  // 3 degrees a frame, to keep the test short
+    return c;
+}
+
+Eigen::Matrix4d pose_of(const std::array<double, 16> &m) {
+    return Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(m.data());
+}
+
+TEST(BuildHandModel, TurnsTheWristBothWaysAndBuildsAnAccurateModel) {
+    FakeWorld world;
+    FakeRobot robot(world);
+    FakeCamera camera(world);
+    auto t = tracker();
+    amb::host::BuildHandModelReport report;
+    ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), turn_config(), report));
+    EXPECT_EQ(report.lost_frames, 0);
+    EXPECT_GE(report.frames, 60);
+    // 180 degrees turned; frames 3 degrees apart put a merge at the first frame past each 5: every 6.
+    EXPECT_GE(report.merges, 25);
+    EXPECT_LE(report.merges, 31);
+    EXPECT_NEAR(world.widest, 45 * M_PI / 180, 1e-9) << "the wrist went no farther than asked";
+    EXPECT_NEAR(world.wrist, 0.0, 1e-9) << "and came back";
+    EXPECT_NEAR(report.seconds, world.time - 1.0 / 30.0, 1e-9);
+    // The model (its frame is the first frame's camera frame) against the hand's true surface.
+    const amb::test::Scene hand = amb::test::hand_like_object();
+    const Eigen::Isometry3d T_hand_model = T_cam_hand(0).inverse();
+    const int32_t n = amb_surfel_model_count(t->model());
+    double sum = 0;
+    int near = 0;
+    for (int32_t i = 0; i < n; ++i) {
+        const double d = hand.distance_to_surface(
+            T_hand_model * Eigen::Map<const Eigen::Vector3f>(amb_surfel_model_positions(t->model()) + 3 * i).cast<double>());
+        sum += d * d, near += d < 0.005;
+    }
+    EXPECT_GT(n, 8000);
+    EXPECT_GT(near, 0.98 * n) << "surfels off the hand";
+    EXPECT_LT(1000 * std::sqrt(sum / n), 1.5);
+    // Back at the start, the tracked pose is the identity again.
+    const Eigen::Isometry3d final_pose(t->T_cam_model());
+    const Eigen::Isometry3d truth = T_cam_hand(world.wrist) * T_cam_hand(0).inverse();
+    EXPECT_LT(1000 * (final_pose.translation() - truth.translation()).norm(), 2.0);
+    EXPECT_LT(Eigen::AngleAxisd(final_pose.linear().transpose() * truth.linear()).angle() * 180 / M_PI, 0.5);
+}
+
+TEST(TrackHand, ReportsThePoseFrameByFrameAndLostWhenTheHandLeaves) {
+    FakeWorld world;
+    FakeRobot robot(world);
+    FakeCamera camera(world);
+    auto t = tracker();
+    amb::host::BuildHandModelReport report;
+    ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), turn_config(), report));
+    const double targets[2] = {0.0, 20 * M_PI / 180}, speeds[2] = {0.5, 0.5};
+    ASSERT_TRUE(robot.command_positions(targets, speeds));
+    amb::host::TrackHand track(camera, *t);
+    amb::host::HandObservation seen;
+    for (int frame = 0; frame < 30; ++frame) {
+        ASSERT_TRUE(track.next(seen));
+        ASSERT_TRUE(seen.visible) << "frame " << frame;
+        const Eigen::Isometry3d got(pose_of(seen.T_cam_hand));
+        const Eigen::Isometry3d truth = T_cam_hand(world.wrist) * T_cam_hand(0).inverse();
+        EXPECT_LT(1000 * (got.translation() - truth.translation()).norm(), 2.0) << "frame " << frame;
+        EXPECT_DOUBLE_EQ(seen.time_s, world.time);
+    }
+    world.hand_gone = true;
+    ASSERT_TRUE(track.next(seen));
+    EXPECT_FALSE(seen.visible);
+}
+
+TEST(BuildHandModel, RefusesABadConfigurationAndStopsWhenTheRobotRefuses) {
+    FakeWorld world;
+    FakeRobot robot(world);
+    FakeCamera camera(world);
+    auto t = tracker();
+    amb::host::BuildHandModelReport report;
+    amb::host::BuildHandModelConfig config = turn_config();
+    config.wrist_joint = 5;
+    Status s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), config, report);
+    EXPECT_EQ(s.code(), Status::Code::invalid_argument);
+    EXPECT_NE(s.message().find("wrist_joint 5"), std::string::npos);
+    config = turn_config();
+    config.turn_rad = 2.0;  // beyond the fake robot's 1.75 rad
+    s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), config, report);
+    EXPECT_EQ(s.code(), Status::Code::out_of_limits);
+    EXPECT_EQ(world.widest, 0.0) << "nothing moved";
+}
+
+}  // namespace

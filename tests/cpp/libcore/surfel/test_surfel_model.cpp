@@ -1,0 +1,278 @@
+// The surfel model (Sec. 4.2.3.2): Eq. 4.8 radii, the d_max merge rules, colour and radius updates, the
+// confirmation window, capacity, noise averaging, no allocation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "allocation_counter.hpp"
+#include "amb/amb.h"
+#include "component_memory.hpp"
+#include "synthetic_depth.hpp"
+
+namespace {
+
+using namespace amb::test;
+
+const double kIdentity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+std::vector<uint16_t> wall(uint16_t depth_mm, int u_min = 0, int u_max = 639) {
+    std::vector<uint16_t> depth(640 * 480, 0);
+    for (int v = 100; v < 380; ++v)
+        for (int u = u_min; u <= u_max; ++u) depth[v * 640 + u] = depth_mm;
+    return depth;
+}
+
+struct Fusion {
+    explicit Fusion(const amb_surfel_model_config &config = hand_surfel_config(400000)) : model(make_surfel_model(config)) {}
+    int frame(const std::vector<uint16_t> &depth) {
+        const amb_depth_image view{depth.data(), 640, 480, 640};
+        return amb_cloud_from_depth(cloud, &view);
+    }
+    int start(const std::vector<uint16_t> &depth, amb_surfel_merge_stats *stats = nullptr) {
+        EXPECT_EQ(frame(depth), AMB_OK);
+        return amb_surfel_model_start(model, cloud, kIdentity, stats);
+    }
+    int merge(const std::vector<uint16_t> &depth, amb_surfel_merge_stats *stats = nullptr) {
+        EXPECT_EQ(frame(depth), AMB_OK);
+        return amb_surfel_model_merge(model, cloud, kIdentity, stats);
+    }
+    float z(int i) const { return amb_surfel_model_positions(model)[3 * i + 2]; }
+    Component<amb_cloud> cloud = make_cloud();
+    Component<amb_surfel_model> model;
+};
+
+TEST(SurfelModel, StartMakesOneSurfelPerPointWithTheRadiusOfEquation48) {
+    Fusion f;
+    ASSERT_EQ(f.model.status, AMB_OK);
+    amb_surfel_merge_stats stats;
+    ASSERT_EQ(f.start(wall(1000), &stats), AMB_OK);
+    const int32_t n = amb_cloud_size(f.cloud);
+    ASSERT_GT(n, 100000);
+    EXPECT_EQ(amb_surfel_model_count(f.model), n);
+    EXPECT_EQ(stats.added, n);
+    // Eq. 4.8 for a wall facing the camera at 1 m: r = z / (sqrt(2) f).
+    const float frontal = static_cast<float>(1.0 / (std::sqrt(2.0) * 525.0));
+    for (int32_t i = 0; i < n; ++i) {
+        ASSERT_NEAR(amb_surfel_model_radii(f.model)[i], frontal, 1e-7f);
+        ASSERT_EQ(amb_surfel_model_confirmations(f.model)[i], 1);
+        ASSERT_EQ(amb_surfel_model_positions(f.model)[3 * i + 2], amb_cloud_points(f.cloud)[3 * i + 2]);
+    }
+    // A wall turned 60 degrees away: twice the radius at the same depth (n . n_image = 1/2).
+    Scene tilted;
+    tilted.add(Plane{Eigen::Vector3d(std::sin(M_PI / 3), 0, -std::cos(M_PI / 3)), -std::cos(M_PI / 3) * 1.0});
+    const Rendering r = tilted.render(kinect_camera(), Eigen::Isometry3d::Identity());
+    const amb_depth_image depth = r.depth_view();
+    ASSERT_EQ(amb_cloud_from_depth(f.cloud, &depth), AMB_OK);
+    ASSERT_EQ(amb_surfel_model_start(f.model, f.cloud, kIdentity, nullptr), AMB_OK);
+    // Each radius through its own estimated normal (a few degrees off after millimetre rounding), and their
+    // mean, to 5% and 1%.
+    int32_t near_centre = 0;
+    double ratio_sum = 0;
+    for (int32_t i = 0; i < amb_surfel_model_count(f.model); ++i) {
+        const float *p = amb_surfel_model_positions(f.model) + 3 * i;
+        if (std::abs(p[0]) > 0.02f || std::abs(p[1]) > 0.02f) continue;
+        const double ratio = amb_surfel_model_radii(f.model)[i] / (2.0 * p[2] / (std::sqrt(2.0) * 525.0));
+        EXPECT_NEAR(ratio, 1.0, 0.05);
+        ratio_sum += ratio;
+        ++near_centre;
+    }
+    ASSERT_GT(near_centre, 200);
+    EXPECT_NEAR(ratio_sum / near_centre, 1.0, 0.01);
+}
+
+TEST(SurfelModel, MergeAveragesNearPointsReplacesSurfelsFarInFrontAndIgnoresOccluders) {
+    Fusion f;
+    ASSERT_EQ(f.start(wall(1000)), AMB_OK);
+    const int32_t n = amb_surfel_model_count(f.model);
+    amb_surfel_merge_stats stats;
+    // 5 mm behind: |d| < d_max, the same surface seen again. The running average is halfway.
+    ASSERT_EQ(f.merge(wall(1005), &stats), AMB_OK);
+    EXPECT_EQ(stats.averaged, n);
+    EXPECT_EQ(stats.added + stats.replaced + stats.ignored + stats.removed, 0);
+    EXPECT_NEAR(f.z(0), 1.0025f, 1e-6f);
+    EXPECT_EQ(amb_surfel_model_confirmations(f.model)[0], 2);
+    // A third view at 1.008 m: the average of three.
+    ASSERT_EQ(f.merge(wall(1008), &stats), AMB_OK);
+    EXPECT_NEAR(f.z(0), (1.000f + 1.005f + 1.008f) / 3.0f, 1e-6f);
+    // 3 cm behind the surfels: they were wrong, and are replaced by the points.
+    ASSERT_EQ(f.merge(wall(1035), &stats), AMB_OK);
+    EXPECT_EQ(stats.replaced, n);
+    EXPECT_NEAR(f.z(0), 1.035f, 1e-6f);
+    EXPECT_EQ(amb_surfel_model_confirmations(f.model)[0], 1);
+    // 2.5 cm in front of them: an occluder, perhaps; nothing changes.
+    ASSERT_EQ(f.merge(wall(1010), &stats), AMB_OK);
+    EXPECT_EQ(stats.ignored, n);
+    EXPECT_NEAR(f.z(0), 1.035f, 1e-6f);
+    EXPECT_EQ(amb_surfel_model_count(f.model), n);
+    // Points where no surfel lands become new surfels.
+    const std::vector<uint16_t> wider = [] {
+        std::vector<uint16_t> d = wall(1035, 0, 319);
+        for (int v = 0; v < 100; ++v)
+            for (int u = 0; u < 320; ++u) d[v * 640 + u] = 1035;
+        return d;
+    }();
+    ASSERT_EQ(f.merge(wider, &stats), AMB_OK);
+    EXPECT_GT(stats.added, 20000);
+    EXPECT_EQ(amb_surfel_model_count(f.model), n + stats.added);
+}
+
+TEST(SurfelModel, AMoreDirectViewSetsTheColourAndAShallowerOneDoesNot) {
+    // A flat card seen at 50 degrees, face on, then at 50 degrees again, in three colours.
+    auto card = [](const Eigen::Vector3i &colour) {
+        Scene s;
+        s.add(OrientedBox{Eigen::Isometry3d::Identity(), {0.12, 0.12, 0.005}}, colour);
+        return s;
+    };
+    const Eigen::Isometry3d slanted = pose({0, 1, 0}, 50 * M_PI / 180, {0, 0, 0.9}), facing = pose({0, 1, 0}, 0.0, {0, 0, 0.9});
+    auto cloud = make_cloud();
+    auto model = make_surfel_model(hand_surfel_config(400000));
+    auto view = [&](const Eigen::Vector3i &colour, const Eigen::Isometry3d &T, bool first) {
+        const Rendering r = card(colour).render(kinect_camera(), T);
+        const amb_depth_image depth = r.depth_view();
+        const amb_rgb_image rgb = r.rgb_view();
+        EXPECT_EQ(amb_cloud_from_frame(cloud, &depth, &rgb, nullptr), AMB_OK);
+        return first ? amb_surfel_model_start(model, cloud, RowMajor(T).m, nullptr)
+                     : amb_surfel_model_merge(model, cloud, RowMajor(T).m, nullptr);
+    };
+    ASSERT_EQ(view({200, 0, 0}, slanted, true), AMB_OK);
+    const int32_t first_count = amb_surfel_model_count(model);
+    const std::vector<float> slanted_radii(amb_surfel_model_radii(model), amb_surfel_model_radii(model) + first_count);
+    ASSERT_EQ(view({0, 200, 0}, facing, false), AMB_OK);
+    ASSERT_EQ(view({0, 0, 200}, slanted, false), AMB_OK);
+    int green = 0, observed = 0, smaller = 0;
+    for (int32_t i = 0; i < first_count; ++i) {
+        if (amb_surfel_model_confirmations(model)[i] < 3) continue;
+        ++observed;
+        const uint8_t *c = amb_surfel_model_colours(model) + 3 * i;
+        green += c[0] == 0 && c[1] == 200 && c[2] == 0;
+        smaller += amb_surfel_model_radii(model)[i] < 0.8f * slanted_radii[i];
+    }
+    ASSERT_GT(observed, 0.3 * first_count) << "the three views see the same surfels";
+    EXPECT_EQ(green, observed) << "the face-on colour stays";
+    EXPECT_EQ(smaller, observed) << "the face-on radius, cos 50 = 0.64 times the slanted one, stays";
+}
+
+TEST(SurfelModel, OverCapacityLeavesTheModelAsItWas) {
+    amb_surfel_model_config c = hand_surfel_config(1);
+    Fusion probe;
+    ASSERT_EQ(probe.start(wall(1000, 0, 199)), AMB_OK);
+    c.capacity = amb_surfel_model_count(probe.model) + 10;
+    Fusion f(c);
+    ASSERT_EQ(f.start(wall(1000, 0, 199)), AMB_OK);
+    const int32_t n = amb_surfel_model_count(f.model);
+    const std::vector<float> before(amb_surfel_model_positions(f.model), amb_surfel_model_positions(f.model) + 3 * n);
+    EXPECT_EQ(f.merge(wall(1004, 0, 299)), AMB_E_CAPACITY);
+    EXPECT_NE(std::string(amb_surfel_model_last_error(f.model)).find("capacity"), std::string::npos);
+    EXPECT_EQ(amb_surfel_model_count(f.model), n);
+    EXPECT_EQ(std::vector<float>(amb_surfel_model_positions(f.model), amb_surfel_model_positions(f.model) + 3 * n), before);
+    EXPECT_EQ(amb_surfel_model_confirmations(f.model)[0], 1);
+    EXPECT_EQ(f.start(wall(1000, 0, 299)), AMB_E_CAPACITY);
+    EXPECT_EQ(amb_surfel_model_count(f.model), n) << "a failed start keeps the old model";
+}
+
+TEST(SurfelModel, SurfelsNeverConfirmedWithinTheWindowAreRemoved) {
+    amb_surfel_model_config c = hand_surfel_config(400000);
+    c.confirm_count = 2;
+    c.confirm_merges = 2;
+    Fusion f(c);
+    ASSERT_EQ(f.start(wall(1000, 0, 299)), AMB_OK);  // left half, created at merge 0
+    const int32_t left = amb_surfel_model_count(f.model);
+    amb_surfel_merge_stats stats;
+    ASSERT_EQ(f.merge(wall(1001, 0, 459), &stats), AMB_OK);  // left confirmed; a strip added at merge 1
+    const int32_t strip = stats.added;
+    ASSERT_GT(strip, 10000);
+    EXPECT_EQ(stats.removed, 0);
+    ASSERT_EQ(f.merge(wall(1000, 0, 299), &stats), AMB_OK);  // the strip unseen: 1 merge old, kept
+    EXPECT_EQ(stats.removed, 0);
+    ASSERT_EQ(f.merge(wall(1000, 0, 299), &stats), AMB_OK);  // 2 merges old with 1 confirmation: removed
+    EXPECT_EQ(stats.removed, strip);
+    EXPECT_EQ(amb_surfel_model_count(f.model), left);
+    for (int32_t i = 0; i < left; ++i) ASSERT_GE(amb_surfel_model_confirmations(f.model)[i], 2);
+    EXPECT_LT(amb_surfel_model_positions(f.model)[0], 0.0f);  // the left half, in order
+}
+
+TEST(SurfelModel, MergingRepeatedNoisyViewsAveragesTheNoiseAway) {
+    Scene scene;
+    scene.add(Sphere{{0, 0, 0}, 0.06});
+    const Eigen::Isometry3d T = pose({1, 0, 0}, 0.0, {0.0, 0.0, 0.7});
+    auto cloud = make_cloud();
+    auto model = make_surfel_model(hand_surfel_config(400000));
+    auto rms_to_sphere = [&] {
+        double sum = 0;
+        const int32_t n = amb_surfel_model_count(model);
+        for (int32_t i = 0; i < n; ++i) {
+            const double d = scene.distance_to_surface(Eigen::Map<const Eigen::Vector3f>(amb_surfel_model_positions(model) + 3 * i).cast<double>());
+            sum += d * d;
+        }
+        return std::sqrt(sum / n);
+    };
+    double single = 0;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+        const Rendering r = scene.render(kinect_camera(), T, 0.00137, seed);
+        const amb_depth_image depth = r.depth_view();
+        ASSERT_EQ(amb_cloud_from_depth(cloud, &depth), AMB_OK);
+        const RowMajor T_cam_model(T);
+        if (seed == 1) {
+            ASSERT_EQ(amb_surfel_model_start(model, cloud, T_cam_model.m, nullptr), AMB_OK);
+            single = rms_to_sphere();
+        } else {
+            ASSERT_EQ(amb_surfel_model_merge(model, cloud, T_cam_model.m, nullptr), AMB_OK);
+        }
+    }
+    EXPECT_GT(single, 0.0008) << "one frame carries the camera's noise";
+    EXPECT_LT(rms_to_sphere(), 0.35 * single) << "20 views averaged (1 / sqrt(20) = 0.22)";
+}
+
+TEST(SurfelModel, SetLoadsAModelAndRefusesBadSurfels) {
+    auto model = make_surfel_model(hand_surfel_config(10));
+    const std::vector<float> positions = {0, 0, 1, 0.1f, 0, 1};
+    const std::vector<float> normals = {0, 0, -1, 0, 0.6f, -0.8f};
+    const std::vector<float> radii = {0.001f, 0.002f};
+    const std::vector<uint8_t> colours = {1, 2, 3, 4, 5, 6};
+    const std::vector<int32_t> confirmations = {3, 7};
+    ASSERT_EQ(amb_surfel_model_set(model, 2, positions.data(), normals.data(), radii.data(), colours.data(),
+                                   confirmations.data()),
+              AMB_OK);
+    EXPECT_EQ(amb_surfel_model_count(model), 2);
+    EXPECT_EQ(amb_surfel_model_colours(model)[5], 6);
+    EXPECT_EQ(amb_surfel_model_confirmations(model)[1], 7);
+    const amb_oriented_points view = amb_surfel_model_points(model);
+    EXPECT_EQ(view.count, 2);
+    EXPECT_EQ(view.normals[4], 0.6f);
+    const std::vector<float> bad_normals = {0, 0, -2, 0, 0.6f, -0.8f};
+    EXPECT_EQ(amb_surfel_model_set(model, 2, positions.data(), bad_normals.data(), radii.data(), nullptr, nullptr),
+              AMB_E_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(amb_surfel_model_last_error(model)).find("surfel 0 has a normal of length 2"), std::string::npos);
+    const std::vector<float> bad_radii = {0.001f, -1.0f};
+    EXPECT_EQ(amb_surfel_model_set(model, 2, positions.data(), normals.data(), bad_radii.data(), nullptr, nullptr),
+              AMB_E_INVALID_ARGUMENT);
+    EXPECT_EQ(amb_surfel_model_set(model, 11, positions.data(), normals.data(), radii.data(), nullptr, nullptr),
+              AMB_E_CAPACITY);
+    EXPECT_EQ(amb_surfel_model_count(model), 2) << "refused sets keep the model";
+    amb_surfel_model_config c = hand_surfel_config(10);
+    c.confirm_count = 2;
+    c.confirm_merges = 0;
+    char why[AMB_ERROR_TEXT_BYTES];
+    EXPECT_EQ(amb_surfel_model_check_config(&c, why, sizeof why), AMB_E_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(why).find("confirm_merges"), std::string::npos);
+}
+
+TEST(SurfelModel, MakesNoAllocationAcrossHundredsOfMerges) {
+    amb_surfel_model_config c = hand_surfel_config(400000);
+    c.confirm_count = 2;
+    c.confirm_merges = 3;
+    Fusion f(c);
+    ASSERT_EQ(f.start(wall(1000, 100, 299)), AMB_OK);
+    const std::vector<uint16_t> frames[2] = {wall(1003, 100, 299), wall(1001, 150, 349)};
+    const amb_depth_image views[2] = {{frames[0].data(), 640, 480, 640}, {frames[1].data(), 640, 480, 640}};
+    CountAllocations scope;
+    for (int merge = 0; merge < 300; ++merge) {
+        ASSERT_EQ(amb_cloud_from_depth(f.cloud, &views[merge % 2]), AMB_OK);
+        ASSERT_EQ(amb_surfel_model_merge(f.model, f.cloud, kIdentity, nullptr), AMB_OK);
+    }
+    EXPECT_EQ(scope.count(), 0u);
+}
+
+}  // namespace

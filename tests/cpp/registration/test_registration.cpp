@@ -1,0 +1,209 @@
+// firmware_host/registration: kd-tree ICP (Eq. 5.2 and point-to-plane) against known motions of sampled
+// surfaces, and PLY files (reading clouds in every encoding, surfel models written atomically).
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "kdtree_icp.hpp"
+#include "point_cloud_ply.hpp"
+#include "synthetic_depth.hpp"
+
+namespace {
+
+using amb::host::IcpMethod;
+using amb::host::KdTreeIcp;
+using amb::host::KdTreeIcpOptions;
+using amb::host::PointCloud;
+using amb::host::RegistrationResult;
+
+// The hand-like object's surface as seen from a camera at T_cam_object: the true hit points, in the
+// object's frame (an unorganised cloud; every second pixel).
+PointCloud surface_seen_from(const Eigen::Isometry3d &T_cam_object) {
+    const amb::test::Rendering r = amb::test::hand_like_object().render(amb::test::kinect_camera(), T_cam_object);
+    PointCloud cloud;
+    const Eigen::Isometry3d T_object_cam = T_cam_object.inverse();
+    for (std::size_t i = 0; i < r.points.size(); i += 2) {
+        if (r.primitive[i] < 0) continue;
+        const Eigen::Vector3d p = T_object_cam * r.points[i];
+        cloud.points.insert(cloud.points.end(), {float(p.x()), float(p.y()), float(p.z())});
+    }
+    return cloud;
+}
+
+PointCloud moved(const PointCloud &cloud, const Eigen::Isometry3d &T) {
+    PointCloud out = cloud;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+        Eigen::Vector3f::Map(&out.points[3 * i]) = (T * Eigen::Map<const Eigen::Vector3f>(&cloud.points[3 * i]).cast<double>()).cast<float>();
+    return out;
+}
+
+double rotation_error_deg(const Eigen::Matrix4d &a, const Eigen::Isometry3d &b) {
+    return Eigen::AngleAxisd(Eigen::Matrix3d(a.topLeftCorner<3, 3>().transpose() * b.linear())).angle() * 180 / M_PI;
+}
+
+TEST(KdTreeIcp, RecoversAKnownMotionBetweenTwoViewsOfASurface) {
+    // Two views 30 degrees apart sample the surface differently and overlap in part.
+    const PointCloud target = surface_seen_from(amb::test::pose({1, 0, 0}, 0.3, {0, 0, 0.7}));
+    const PointCloud view = surface_seen_from(amb::test::pose({0.2, 1, 0}, 0.5, {0, 0, 0.7}));
+    const Eigen::Isometry3d truth = amb::test::pose({0.3, 0.2, 1}, 0.4, {0.05, -0.02, 0.03});
+    const PointCloud source = moved(view, truth.inverse());  // truth maps source into the target frame
+    const Eigen::Isometry3d start = truth * amb::test::pose({1, -1, 0.5}, 3 * M_PI / 180, {0.004, 0.003, -0.002});
+    for (IcpMethod method : {IcpMethod::point_to_plane, IcpMethod::point_to_point}) {
+        // Where the views do not overlap, near pairs are wrong: a 1 cm gate, then 2 mm from where it ends.
+        RegistrationResult result;
+        Eigen::Matrix4d at = start.matrix();
+        for (double gate : {0.01, 0.002}) {
+            KdTreeIcpOptions options;
+            options.method = method;
+            options.max_distance_m = gate;
+            options.max_iterations = 200;
+            KdTreeIcp icp(options);
+            ASSERT_TRUE(icp.set_target(target)) << "method " << int(method);
+            ASSERT_TRUE(icp.align(source, at, result));
+            at = result.T_target_source;
+        }
+        EXPECT_TRUE(result.converged);
+        EXPECT_GT(result.inlier_fraction, 0.5);
+        const bool plane = method == IcpMethod::point_to_plane;
+        EXPECT_LT(rotation_error_deg(result.T_target_source, truth), plane ? 0.05 : 0.3) << "method " << int(method);
+        // Point-to-point pairs points, not surfaces: it is biased by the samples' spacing (about 2.6 mm here).
+        EXPECT_LT((result.T_target_source.topRightCorner<3, 1>() - truth.translation()).norm(), plane ? 1e-4 : 1e-3);
+    }
+}
+
+TEST(KdTreeIcp, EstimatesTargetNormalsFromNeighbours) {
+    // A plane z = 0.5 sampled on a grid: every estimated normal is +-z.
+    PointCloud plane;
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 40; ++j) plane.points.insert(plane.points.end(), {0.005f * i, 0.005f * j, 0.5f});
+    KdTreeIcp icp(KdTreeIcpOptions{});
+    ASSERT_TRUE(icp.set_target(plane));
+    ASSERT_EQ(icp.target_normals().size(), plane.points.size());
+    for (std::size_t i = 0; i < plane.size(); ++i) ASSERT_NEAR(std::abs(icp.target_normals()[3 * i + 2]), 1.0f, 1e-4f);
+}
+
+TEST(KdTreeIcp, RefusesTooFewPointsAndNonRigidStarts) {
+    KdTreeIcp icp(KdTreeIcpOptions{});
+    PointCloud few;
+    few.points = {0, 0, 0, 1, 0, 0};
+    EXPECT_EQ(icp.set_target(few).code(), amb::host::Status::Code::invalid_argument);
+    const PointCloud target = surface_seen_from(amb::test::pose({1, 0, 0}, 0.3, {0, 0, 0.7}));
+    ASSERT_TRUE(icp.set_target(target));
+    RegistrationResult result;
+    Eigen::Matrix4d skewed = Eigen::Matrix4d::Identity();
+    skewed(0, 1) = 0.5;
+    const amb::host::Status status = icp.align(target, skewed, result);
+    EXPECT_EQ(status.code(), amb::host::Status::Code::invalid_argument);
+    EXPECT_NE(status.message().find("not rigid"), std::string::npos);
+}
+
+class PlyFiles : public ::testing::Test {
+protected:
+    void SetUp() override {
+        char pattern[] = "/tmp/amb_ply_XXXXXX";
+        ASSERT_NE(::mkdtemp(pattern), nullptr);
+        folder_ = pattern;
+    }
+    void TearDown() override { std::system(("rm -rf '" + folder_ + "'").c_str()); }
+    std::string path(const std::string &name) const { return folder_ + "/" + name; }
+    void write(const std::string &name, const std::string &bytes) const {
+        std::ofstream(path(name), std::ios::binary) << bytes;
+    }
+    std::string folder_;
+};
+
+TEST_F(PlyFiles, ReadsCloudsInAsciiAndBothBinaryOrdersAndSkipsOtherElements) {
+    const std::string header_tail =
+        "element vertex 2\nproperty float x\nproperty float y\nproperty float z\nproperty uchar flag\n"
+        "property float nx\nproperty float ny\nproperty float nz\nelement face 1\nproperty list uchar int vertex_indices\n"
+        "end_header\n";
+    write("ascii.ply", "ply\r\nformat ascii 1.0\ncomment two points\n" + header_tail +
+                           "1 2 3 7 0 0 1\n4.5 5 6 7 0 1 0\n3 0 1 1\n");
+    auto binary = [&](bool little) {
+        std::string bytes = std::string("ply\nformat ") + (little ? "binary_little_endian" : "binary_big_endian") + " 1.0\n" + header_tail;
+        auto put_float = [&](float f) {
+            char b[4];
+            std::memcpy(b, &f, 4);
+            if (!little) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
+            bytes.append(b, 4);
+        };
+        const float rows[2][6] = {{1, 2, 3, 0, 0, 1}, {4.5f, 5, 6, 0, 1, 0}};
+        for (const auto &row : rows) {
+            for (int k = 0; k < 3; ++k) put_float(row[k]);
+            bytes.push_back(char(7));
+            for (int k = 3; k < 6; ++k) put_float(row[k]);
+        }
+        bytes.push_back(char(0));  // an empty face list
+        return bytes;
+    };
+    write("little.ply", binary(true));
+    write("big.ply", binary(false));
+    for (const char *name : {"ascii.ply", "little.ply", "big.ply"}) {
+        PointCloud cloud;
+        ASSERT_TRUE(amb::host::read_point_cloud_ply(path(name), cloud)) << name;
+        EXPECT_EQ(cloud.points, (std::vector<float>{1, 2, 3, 4.5f, 5, 6})) << name;
+        EXPECT_EQ(cloud.normals, (std::vector<float>{0, 0, 1, 0, 1, 0})) << name;
+    }
+}
+
+TEST_F(PlyFiles, BadFilesAreRefusedWithTheFileAndTheFault) {
+    write("not.ply", "hello\n");
+    write("noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float a\nend_header\n1\n");
+    write("short.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n1 2 3\n");
+    PointCloud cloud;
+    const auto expect = [&](const std::string &name, const char *what) {
+        const amb::host::Status s = amb::host::read_point_cloud_ply(path(name), cloud);
+        EXPECT_FALSE(s);
+        EXPECT_NE(s.message().find(name), std::string::npos) << s.message();
+        EXPECT_NE(s.message().find(what), std::string::npos) << s.message();
+    };
+    expect("not.ply", "not a PLY file");
+    expect("noxyz.ply", "no x, y and z");
+    expect("short.ply", "ends early");
+    EXPECT_EQ(amb::host::read_point_cloud_ply(path("missing.ply"), cloud).code(), amb::host::Status::Code::io_error);
+}
+
+TEST_F(PlyFiles, SurfelModelsRoundTripAndAreReplacedAtomically) {
+    amb::host::SurfelModelData model;
+    std::mt19937 random(3);
+    std::uniform_real_distribution<float> unit(-1, 1);
+    for (int i = 0; i < 500; ++i) {
+        Eigen::Vector3f n(unit(random), unit(random), unit(random));
+        n.normalize();
+        model.positions.insert(model.positions.end(), {unit(random), unit(random), 1 + unit(random)});
+        model.normals.insert(model.normals.end(), {n.x(), n.y(), n.z()});
+        model.radii.push_back(0.001f * (1 + i % 3));
+        model.colours.insert(model.colours.end(), {uint8_t(i), uint8_t(2 * i), uint8_t(255 - i % 256)});
+        model.confirmations.push_back(1 + i % 7);
+    }
+    const std::string file = path("hand.ply");
+    ASSERT_TRUE(amb::host::write_surfel_ply(file, model));
+    amb::host::SurfelModelData back;
+    ASSERT_TRUE(amb::host::read_surfel_ply(file, back));
+    EXPECT_EQ(back.positions, model.positions);
+    EXPECT_EQ(back.normals, model.normals);
+    EXPECT_EQ(back.radii, model.radii);
+    EXPECT_EQ(back.colours, model.colours);
+    EXPECT_EQ(back.confirmations, model.confirmations);
+    EXPECT_NE(::access((file + ".tmp").c_str(), F_OK), 0) << "no temporary file is left";
+    // A write that cannot complete leaves the old model in place: here the folder refuses new files.
+    ASSERT_EQ(::chmod(folder_.c_str(), 0500), 0);
+    model.radii[0] = 0.5f;
+    const amb::host::Status refused = amb::host::write_surfel_ply(file, model);
+    ::chmod(folder_.c_str(), 0700);
+    if (::geteuid() != 0) {  // root may write anywhere
+        EXPECT_EQ(refused.code(), amb::host::Status::Code::io_error);
+        ASSERT_TRUE(amb::host::read_surfel_ply(file, back));
+        EXPECT_EQ(back.radii[0], 0.001f);
+    }
+    model.colours.pop_back();
+    EXPECT_EQ(amb::host::write_surfel_ply(file, model).code(), amb::host::Status::Code::invalid_argument);
+}
+
+}  // namespace

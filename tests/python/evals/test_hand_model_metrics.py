@@ -1,0 +1,43 @@
+"""The arithmetic behind amb eval hand-model and tracking, on cases with known answers."""
+import numpy as np
+import pytest
+
+from amb_harness.evals import hand_model, tracking
+
+
+def test_distance_to_a_disc_is_along_its_normal_inside_and_to_its_rim_outside():
+    centres = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
+    normals = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 1.0]])
+    radii = np.array([0.1, 0.1])
+    points = np.array([[0.05, 0.0, 0.02],    # above the disc: its height
+                       [0.3, 0.0, 0.0],      # in its plane, 0.2 beyond the rim
+                       [0.3, 0.0, 0.4]])     # beyond the rim and above: Pythagoras
+    d = hand_model.distances_to_discs(points, centres, normals, radii, neighbours=2)
+    np.testing.assert_allclose(d, [0.02, 0.2, np.hypot(0.2, 0.4)], atol=1e-12)
+
+
+def test_mesh_samples_are_uniform_over_the_area():
+    # Two triangles of unequal area: (0,0)-(1,0)-(1,1) and (0,0)-(1,1)-(0,3).
+    vertices = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 3, 0]], float)
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    samples = hand_model.sample_mesh(vertices, faces, 200000, np.random.default_rng(0))
+    in_first = np.mean(samples[:, 1] <= samples[:, 0])  # below the diagonal y = x
+    assert in_first == pytest.approx(0.5 / 2.0, abs=0.005)  # areas 0.5 and 1.5
+    assert np.all(samples[:, 2] == 0)
+
+
+def test_precision_is_the_spread_of_repeats_and_accuracy_the_error_of_distances():
+    rng = np.random.default_rng(2)
+    poses = []
+    for k in range(8):
+        true = np.array([0.01 * k, 0.02 * (k % 2), 0.7])
+        points = true + rng.normal(0, [0.0002, 0.0004, 0.0001], (2000, 3))
+        angles = rng.normal(0, np.radians(0.05), 2000)
+        rotations = [np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]]) for a in angles]
+        poses.append({"points": points, "rotations": rotations, "true_point": true})
+    figures = tracking.precision_and_accuracy(poses)
+    assert figures["precision_mm_xyz"] == pytest.approx([0.2, 0.4, 0.1], rel=0.05)
+    assert figures["precision_mm"] == pytest.approx(0.4, rel=0.05)
+    assert figures["precision_deg_xyz"][2] == pytest.approx(0.05, rel=0.05)
+    assert figures["precision_deg"] == pytest.approx(0.05, rel=0.05)
+    assert figures["accuracy_mm"] < 0.05  # the means of 2000 repeats fall within 10 um of the truth
