@@ -1,5 +1,6 @@
 // host.cpp: the hand-finding behaviours of firmware_host (Sec. 4.2.1-4.2.2) run from Python, over a Robot and
-// a Camera that Python implements (the harness's simulated robot).
+// a Camera that Python implements (the harness's simulated robot) or that C++ does (amb_core.Camera: the
+// OpenNI2 camera, openni2.cpp).
 //
 // A Python robot has joint_count(), joint_name(j), command_positions(targets, speeds) (raising on a refused
 // command), read_positions() -> (positions, time_s) and wait_until_settled(timeout_s) -> bool; a Python
@@ -9,6 +10,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -111,12 +113,27 @@ private:
     ::py::array_t<std::uint8_t> rgb_;  // keeps the pixels of the latest frame alive
 };
 
+// The camera a behaviour sees: one built in C++ (an amb_core.Camera such as OpenNI2Camera) as it is, any
+// other object through PythonCamera.
+class CameraArgument {
+public:
+    explicit CameraArgument(::py::object camera) {
+        if (::py::isinstance<host::Camera>(camera)) native_ = camera.cast<host::Camera *>();
+        else python_ = std::make_unique<PythonCamera>(std::move(camera));
+    }
+    host::Camera &camera() { return native_ ? *native_ : *python_; }
+
+private:
+    host::Camera *native_ = nullptr;
+    std::unique_ptr<PythonCamera> python_;
+};
+
 void check(const Status &status) {
     if (!status) throw std::runtime_error(status.message());
 }
 
 // The configuration from keyword values: the robot's limits and speeds, the wave, the centring joints.
-host::LocateHandConfig locate_config(PythonCamera &camera, const ::py::dict &c) {
+host::LocateHandConfig locate_config(host::Camera &camera, const ::py::dict &c) {
     host::LocateHandConfig config;
     config.episode.camera = camera.intrinsics();
     config.episode.camera_rate_hz = c["camera_rate_hz"].cast<double>();
@@ -182,9 +199,12 @@ const char *outcome_name(host::HandLocationOutcome outcome) {
 }  // namespace
 
 void bind_host(::py::module_ &m) {
+    ::py::class_<host::Camera>(m, "Camera", "A camera implemented in C++ (firmware_host/include/amb/host/camera.hpp)");
+
     m.def("locate_hand_with_wave", [](::py::object robot, ::py::object camera, const ::py::dict &config) {
         RobotArgument r(robot);
-        PythonCamera c(camera);
+        CameraArgument camera_argument(camera);
+        host::Camera &c = camera_argument.camera();
         std::unique_ptr<host::LocateHandWithWave> locate;
         check(host::LocateHandWithWave::create(locate_config(c, config), locate));
         host::HandLocation location;
@@ -195,7 +215,8 @@ void bind_host(::py::module_ &m) {
 
     m.def("centre_hand", [](::py::object robot, ::py::object camera, const ::py::dict &config) {
         RobotArgument r(robot);
-        PythonCamera c(camera);
+        CameraArgument camera_argument(camera);
+        host::Camera &c = camera_argument.camera();
         host::CentreHandConfig centre;
         centre.locate = locate_config(c, config);
         centre.jacobian.camera = c.intrinsics();

@@ -3,6 +3,9 @@
 py = import('python').find_installation(required: get_option('python'))
 pybind11_dep = dependency('pybind11', required: get_option('python'))
 if py.found() and pybind11_dep.found()
+  # The OpenNI2 camera (amb_core.OpenNI2Camera) when firmware_host was built with it.
+  openni2_bindings = openni2_enabled ? {'sources': ['openni2.cpp'], 'deps': [openni2_camera_dep,
+    declare_dependency(compile_args: '-DAMB_BINDINGS_WITH_OPENNI2')]} : {'sources': [], 'deps': []}
   amb_core_module = py.extension_module('amb_core',
     'module.cpp',
     'aligned_memory.cpp',
@@ -19,8 +22,9 @@ if py.found() and pybind11_dep.found()
     'box_exploration.cpp',
     'host.cpp',
     'epos.cpp',
+    openni2_bindings['sources'],
     dependencies: [libcore_dep, host_behaviours_dep, pybind11_dep, py.dependency(), host_registration_dep] +
-      host_box_bindings_deps,
+      host_box_bindings_deps + openni2_bindings['deps'],
     override_options: ['cpp_rtti=true'],
     install: true)
 endif

@@ -20,6 +20,9 @@ void bind_epos(::py::module_ &m);
 void bind_optim(::py::module_ &m);
 void bind_box(::py::module_ &m);
 void bind_box_exploration(::py::module_ &m);
+#ifdef AMB_BINDINGS_WITH_OPENNI2
+void bind_openni2(::py::module_ &m);
+#endif
 }
 
 PYBIND11_MODULE(amb_core, m) {
@@ -56,4 +59,7 @@ PYBIND11_MODULE(amb_core, m) {
     amb::py::bind_optim(m);
     amb::py::bind_box(m);
     amb::py::bind_box_exploration(m);
+#ifdef AMB_BINDINGS_WITH_OPENNI2
+    amb::py::bind_openni2(m);
+#endif
 }

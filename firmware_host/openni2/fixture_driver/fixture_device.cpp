@@ -8,17 +8,6 @@
 
 namespace amb::openni2 {
 
-namespace {
-
-template <typename T>
-OniStatus put(void *data, int *size, T value) {
-    if (*size != int(sizeof(T))) return ONI_STATUS_BAD_PARAMETER;
-    std::memcpy(data, &value, sizeof(T));
-    return ONI_STATUS_OK;
-}
-
-}  // namespace
-
 FixtureDevice::FixtureDevice(FixtureFolder fixture, StateListener on_state)
     : fixture_(std::move(fixture)), on_state_(std::move(on_state)) {
     const FixtureCamera &camera = fixture_.camera();

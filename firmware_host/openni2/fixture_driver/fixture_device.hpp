@@ -13,6 +13,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -26,6 +27,14 @@
 #include "png_decoder.hpp"
 
 namespace amb::openni2 {
+
+// Writes a property of type T into OpenNI2's buffer of *size bytes (getProperty of the driver API).
+template <typename T>
+OniStatus put(void *data, int *size, T value) {
+    if (*size != int(sizeof(T))) return ONI_STATUS_BAD_PARAMETER;
+    std::memcpy(data, &value, sizeof(T));
+    return ONI_STATUS_OK;
+}
 
 class FixtureDevice : public oni::driver::DeviceBase {
 public:

@@ -12,13 +12,6 @@ namespace amb::openni2 {
 
 namespace {
 
-template <typename T>
-OniStatus put(void *data, int *size, T value) {
-    if (*size != int(sizeof(T))) return ONI_STATUS_BAD_PARAMETER;
-    std::memcpy(data, &value, sizeof(T));
-    return ONI_STATUS_OK;
-}
-
 // Copies the fixture's full-resolution image into a frame of the mode: every step-th pixel of every
 // step-th row, optionally mirrored left to right.
 template <typename Pixel>

@@ -13,7 +13,11 @@ the pixels, decoded here with Pillow):
 - allocations_per_frame: heap allocations per frame that OpenNI2Camera adds to those of OpenNI2 itself
   (peer "openni2": the same frames read through OpenNI2 alone), rounded to a whole number;
 - intrinsics_error_px: the largest difference between the fixture's intrinsics and those OpenNI2Camera
-  derives from the fields of view the driver reports.
+  derives from the fields of view the driver reports;
+- wave_same_box: LocateHandWithWave, recorded on the simulated robot (a scene with distractors and
+  flicker) and replayed on its own frames through OpenNI2Camera (wave_replay.py), finds the same box, with
+  the same matching blocks and decisions, as on the simulated robot and as from the fixture read
+  directly; wave_ncc_max_diff is the largest difference of the NCC maps (OpenNI2 counts whole microseconds).
 
 The helpers below run the probe and the recorder inside with_fixture_driver.sh (a private mount
 namespace, see firmware_host/openni2/README.md); the tests of tests/python/openni2 use them too.
@@ -32,6 +36,7 @@ from amb_harness.paths import BUILD, ROOT, SCENARIOS
 
 DESCRIPTION = "Kinect through OpenNI2: fixture driver and .oni record/replay against the fixture"
 TIMEOUT_S = 600
+WAVE_SCENE_SEED = 2      # a scene with distractors (a sliding box, a pendulum) and flicker
 
 
 @dataclass(frozen=True)
@@ -132,6 +137,7 @@ def measure(options):
             raise RuntimeError(f"amb-host record failed: {recorded.stderr.strip()}")
         replay = probe(tools, str(oni))
 
+    wave = wave_comparison(tools)
     k = direct["intrinsics"]
     camera = meta["camera"]
     counted = max(direct["counted_frames"], 1)
@@ -145,6 +151,29 @@ def measure(options):
             "per_frame_overhead_ms": direct["copy_ms_per_frame"],
             "allocations_per_frame": int(round((direct["allocations"] - bare["allocations"]) / counted)),
             "intrinsics_error_px": max(abs(k[key] - camera[key]) for key in ("fx", "fy", "cx", "cy")),
+            "wave_same_box": wave["same_box"],
+            "wave_box": wave["box"],
+            "wave_ncc_max_diff": wave["ncc_max_diff"],
         },
         "peers": {"openni2": {"allocations_per_frame": bare["allocations"] / max(bare["counted_frames"], 1)}},
     }
+
+
+def wave_comparison(tools):
+    """LocateHandWithWave recorded on the simulated robot, then replayed through the direct fixture path and
+    through OpenNI2Camera: whether all three agree (wave_replay.compare_locations)."""
+    from amb_harness.hand_scenes import make_scene
+    from amb_harness.robot_description import load_robot_description
+    from amb_harness.wave_replay import (compare_locations, location_json, record_wave_search, replay_wave_search,
+                                         run_openni2_replay)
+    description = load_robot_description()
+    with tempfile.TemporaryDirectory() as scratch:
+        folder = Path(scratch) / "wave_search"
+        original = location_json(record_wave_search(make_scene(description, WAVE_SCENE_SEED, distractors=True),
+                                                    folder, description), 0)
+        direct = compare_locations(location_json(*replay_wave_search(folder)), original)
+        through_openni2 = compare_locations(run_openni2_replay(tools, folder), original)
+    return {"same_box": original["outcome"] == "found" and all(c["same_box"] and c["same_episodes"]
+                                                                for c in (direct, through_openni2)),
+            "box": original["box"],
+            "ncc_max_diff": max(direct["ncc_max_diff"], through_openni2["ncc_max_diff"])}
