@@ -5,7 +5,8 @@ record_wrist_turn() drives a SimWorld through the turn of Sec. 4.2.3 (from the c
 degrees, to -90 degrees and back: 180 degrees of the wrist seen, a frame about every degree) and keeps the
 frames with their truth, so that one recording can be replayed through trackers with different options;
 build_from_recording() replays it as firmware_host's BuildHandModel does (track every frame, merge every
-phi_model). The tracker's options are amb_core.hand_tracker_defaults() unless overridden; THESIS_METHOD
+phi_model). record_arm_motion() records a short move of the shoulder and elbow after the turn, track_frames()
+tracks such frames and tracking_errors() measures tracked poses against the truth. The tracker's options are amb_core.hand_tracker_defaults() unless overridden; THESIS_METHOD
 switches off every addition beyond the thesis.
 """
 from dataclasses import dataclass
@@ -13,6 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 WRIST_JOINT = "wrist_pronation"
+ARM_JOINTS = ("shoulder_flexion", "elbow_flexion")
+ARM_MOVE_RAD = 0.06
+ARM_SPEED_RAD_S = 0.15
 
 # The additions beyond the thesis, off: no normal smoothing, no sub-pixel matching, the frame's normals in
 # the point-to-plane metric, no coarse phase, no removal of unconfirmed surfels.
@@ -93,3 +97,40 @@ def build_from_recording(camera, rect, frames, **options):
         if tracked:
             tracker.merge_if_turned()
     return tracker, poses
+
+
+def record_arm_motion(world, description):
+    """Frames while the shoulder and elbow each turn by ARM_MOVE_RAD, moving the hand a few centimetres."""
+    dt = 1.0 / description.camera.rate_hz
+    target = world.measured_positions()
+    for name in ARM_JOINTS:
+        target[description.joint_names.index(name)] += ARM_MOVE_RAD
+    world.command(target, np.full(len(target), ARM_SPEED_RAD_S))
+    frames = []
+    while not world.is_settled():
+        world.advance(dt)
+        frame, truth = world.capture(), world.frame_truth()
+        frames.append(RecordedFrame(frame.depth_mm, frame.rgb, frame.time, truth.T_cam_hand, None))
+    return frames
+
+
+def track_frames(tracker, frames):
+    """Tracks frames on from the tracker's pose; the tracked T_cam_model of each frame (None where lost)."""
+    return [tracker.T_cam_model if tracker.track(f.depth_mm, f.rgb, f.time_s) else None for f in frames]
+
+
+def tracking_errors(poses, first_frame, frames, model_point):
+    """Errors of tracked poses (T_cam_model per frame, None where lost; the model frame is first_frame's
+    camera frame) against the truth: per tracked frame, model_point's error along the camera's x, y, z
+    (metres) and the rotation error as a rotation vector (radians)."""
+    from scipy.spatial.transform import Rotation
+    point = np.append(model_point, 1.0)
+    T_hand0_model = np.linalg.inv(first_frame.T_cam_hand)
+    translation, rotation = [], []
+    for T, frame in zip(poses, frames):
+        if T is None:
+            continue
+        truth = frame.T_cam_hand @ T_hand0_model
+        translation.append((T @ point)[:3] - (truth @ point)[:3])
+        rotation.append(Rotation.from_matrix(truth[:3, :3].T @ T[:3, :3]).as_rotvec())
+    return np.reshape(translation, (-1, 3)), np.reshape(rotation, (-1, 3))

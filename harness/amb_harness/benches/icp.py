@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from amb_harness.hand_model_pipeline import RecordedFrame, build_from_recording, record_wrist_turn, rotation_angle_deg
+from amb_harness.hand_model_pipeline import build_from_recording, record_arm_motion, record_wrist_turn, rotation_angle_deg
 from amb_harness.paths import BUILD
 from amb_harness.robot_description import load_robot_description
 
@@ -39,8 +39,6 @@ PEERS = BUILD / "peers"
 MODEL_SURFELS = 20000
 ARENA_SURFELS = 65536
 REPETITIONS = 7
-ARM_JOINTS = ("shoulder_flexion", "elbow_flexion")
-ARM_MOVE_RAD = 0.06
 ALLOCATION_COUNTER = BUILD / "tests" / "libcore_icp_allocations"
 
 
@@ -76,21 +74,6 @@ def import_opencv_contrib():
     cv2 = importlib.import_module("cv2")
     cv2.setNumThreads(1)
     return cv2
-
-
-def record_arm_motion(world, description):
-    """Frames while the shoulder and elbow move the hand a few centimetres."""
-    dt = 1.0 / description.camera.rate_hz
-    target = world.measured_positions()
-    for name in ARM_JOINTS:
-        target[description.joint_names.index(name)] += ARM_MOVE_RAD
-    world.command(target, np.full(len(target), 0.15))
-    frames = []
-    while not world.is_settled():
-        world.advance(dt)
-        frame, truth = world.capture(), world.frame_truth()
-        frames.append(RecordedFrame(frame.depth_mm, frame.rgb, frame.time, truth.T_cam_hand, None))
-    return frames
 
 
 def cut_model(tracker, count, seed):
