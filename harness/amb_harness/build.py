@@ -4,14 +4,16 @@ import subprocess
 import sys
 from pathlib import Path
 
-from amb_harness.paths import BUILD, ROOT
+from amb_harness.paths import BINDINGS, BUILD, ROOT
 
 
 def build_environment():
     """This interpreter's bin folder first on PATH, so meson and ninja are always the pinned ones from .venv
-    (a build configured with one ninja and regenerated with another rebuilds everything)."""
+    (a build configured with one ninja and regenerated with another rebuilds everything); the selected
+    build's amb_core first on PYTHONPATH, for the Python processes the commands start (pytest)."""
     env = dict(os.environ)
     env["PATH"] = os.pathsep.join([str(Path(sys.executable).parent), env.get("PATH", "")])
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (str(BINDINGS), env.get("PYTHONPATH", "")) if p)
     return env
 
 

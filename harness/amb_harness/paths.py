@@ -1,10 +1,15 @@
 """Where things are: the checkout, its build, the fixture cache and the shared real data."""
 import os
+import sys
 from pathlib import Path
 
 ROOT = Path(os.environ.get("AMB_ROOT", Path(__file__).resolve().parents[2]))
 # AMB_BUILD_DIR selects another build folder (the default is build/).
 BUILD = Path(os.environ.get("AMB_BUILD_DIR", ROOT / "build"))
+# .venv's amb.pth puts build/bindings on the path; the amb_core of the selected build comes before it.
+BINDINGS = BUILD / "bindings"
+if str(BINDINGS) not in sys.path[:1]:
+    sys.path.insert(0, str(BINDINGS))
 FIXTURE_CACHE = BUILD / "fixtures"
 OUT = ROOT / "out"
 ROBOTS = ROOT / "robots"

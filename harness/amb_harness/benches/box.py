@@ -7,11 +7,11 @@ as well. Each figure is the median of REPETITIONS runs over the frames after a w
 one core. Allocations per frame are counted by a C++ program that replaces malloc over the same frames
 (the tracker's, which must be 0, and OpenCV's inside the preparation, reported as they are).
 
-DIRECT-L against NLopt (pinned below, installed on first use): on the standard test functions each stops at
-Gablonsky and Kelley's accuracy (0.01% of the minimum) and the evaluations they needed are compared; on the
-tracking objective (boxfit of the step, from the previous frame's state, over the planar search box) a
-reference optimum is the best either finds with 3000 evaluations, and both then count the evaluations to
-come within 1e-3 of it.
+DIRECT-L against NLopt (pinned below, installed into build/peers/ on first use): on the standard test
+functions each stops at Gablonsky and Kelley's accuracy (0.01% of the minimum) and the evaluations they
+needed are compared; on the tracking objective (boxfit of the step, from the previous frame's state, over
+the planar search box) a reference optimum is the best either finds with 3000 evaluations, and both then
+count the evaluations to come within 1e-3 of it.
 """
 import importlib
 import json
@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from amb_harness.benches.icp import install_peer
 from amb_harness.paths import BUILD
 
 DESCRIPTION = "box tracker ms/frame on one core (640x480, edges included) and DIRECT-L against NLopt's"
@@ -36,15 +37,12 @@ REFERENCE_EVALUATIONS = 3000
 TRACKING_TOLERANCE = 1e-3
 
 
-def ensure_nlopt():
-    """nlopt, installed into the running environment (pinned) the first time the bench needs it."""
-    try:
-        return importlib.import_module("nlopt")
-    except ImportError:
-        print(f"amb bench box: installing the peer {NLOPT_REQUIREMENT}", file=sys.stderr)
-        subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", NLOPT_REQUIREMENT], check=True, stdout=sys.stderr)
-        importlib.invalidate_caches()
-        return importlib.import_module("nlopt")
+def import_nlopt():
+    """nlopt (pinned), installed into build/peers/nlopt the first time the bench needs it."""
+    folder = str(install_peer(NLOPT_REQUIREMENT, "nlopt"))
+    if folder not in sys.path:
+        sys.path.append(folder)  # after .venv, so the project's numpy is the one imported
+    return importlib.import_module("nlopt")
 
 
 def standard_functions():
@@ -122,11 +120,13 @@ def record_bend(amb_core):
 
 
 def time_frames(session, frames, start, options):
-    """Median ms per frame of preparation and of tracking over REPETITIONS runs (after a warm-up)."""
-    prepare_runs, track_runs, evaluations = [], [], []
+    """Median ms per frame of preparation and of tracking over REPETITIONS runs (after a warm-up), and of the
+    CPU time of both (which other processes on a shared machine do not inflate)."""
+    prepare_runs, track_runs, cpu_runs, evaluations = [], [], [], []
     for repetition in range(REPETITIONS + 1):
         T, angles = start["T_cam_box"], start["hinge_angles"]
         prepare_s = track_s = 0.0
+        cpu_began = time.process_time()
         for rgb in frames:
             began = time.perf_counter()
             prepared = session.preparer.prepare(rgb)
@@ -140,7 +140,9 @@ def time_frames(session, frames, start, options):
         if repetition:
             prepare_runs.append(1e3 * prepare_s / len(frames))
             track_runs.append(1e3 * track_s / len(frames))
-    return float(np.median(prepare_runs)), float(np.median(track_runs)), float(np.mean(evaluations))
+            cpu_runs.append(1e3 * (time.process_time() - cpu_began) / len(frames))
+    return (float(np.median(prepare_runs)), float(np.median(track_runs)), float(np.median(cpu_runs)),
+            float(np.mean(evaluations)))
 
 
 def allocations(session, frames, start):
@@ -196,15 +198,15 @@ def tracking_objective_comparison(amb_core, nlopt, session, frames, tracked):
 
 def measure(options):
     import amb_core
-    nlopt = ensure_nlopt()
+    nlopt = import_nlopt()
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})   # one core
     frames, session, result = record_bend(amb_core)
     start = result.start_state
     planar = dict(mode="planar", planar_hinge=0, max_translation_m=0.004, max_rotation_rad=0.03, max_hinge_change_rad=0.12,
                   max_evaluations=300)
     full = dict(mode="full", max_translation_m=0.004, max_rotation_rad=0.02, max_hinge_change_rad=0.12, max_evaluations=800)
-    prepare_ms, track_ms, evaluations = time_frames(session, frames, start, planar)
-    _, full_track_ms, full_evaluations = time_frames(session, frames, start, full)
+    prepare_ms, track_ms, cpu_ms, evaluations = time_frames(session, frames, start, planar)
+    _, full_track_ms, _, full_evaluations = time_frames(session, frames, start, full)
     prepare_allocations, track_allocations = allocations(session, frames, start)
 
     functions, ratios, same = {}, [], True
@@ -221,6 +223,7 @@ def measure(options):
         "ms_per_frame": prepare_ms + track_ms,
         "prepare_ms_per_frame": prepare_ms,
         "track_ms_per_frame": track_ms,
+        "cpu_ms_per_frame": cpu_ms,
         "full_track_ms_per_frame": full_track_ms,
         "evals_per_frame": evaluations,
         "full_evals_per_frame": full_evaluations,

@@ -120,14 +120,10 @@ class BoxSession:
         """Tests the potential hinge (first, second) of this numbering; on_frame(t, rgb) sees each frame."""
         core, world = self.core, self.world
         n = len(self.points)
-        start = core.start_for_held_larger_side(self.points, *hinge)
-        points = np.roll(self.points, -start, axis=0)
-        tested = core.renumbered_hinge(hinge[0], hinge[1], start, n)
+        start, points, tested, believed = self.placement(hinge)
         self.model.set_outline(points)     # the same mean: the box frame does not move
         self.model.set_hinges(np.array([tested]))
-        # Fig. 6.6: the box goes where the hinge lies on the ideal line; the arm is a little off.
-        believed = planar_pose(*core.pose_for_hinge(list(points[tested[0]]), list(points[tested[1]]),
-                                                    list(IDEAL_HINGE[0]), list(IDEAL_HINGE[1])), THICKNESS_M)
+        # The arm is a little off where it was sent.
         error = planar_pose(*self.rng.normal(0.0, PLACEMENT_ERROR_M, 2), self.rng.normal(0.0, PLACEMENT_ERROR_RAD))
         T_world_box = believed @ error
         world.lay_flat(*pose_xy_yaw(T_world_box @ self.T_box_root))
@@ -147,7 +143,7 @@ class BoxSession:
             self._colour_learned = True
         found = self.tracker.initialise(self.model, prepared, T_cam_world @ believed, np.zeros(1), **SEARCH, refine=REFINE)
         result = TrialResult(hinge=hinge, kind="lost", found=hinge, lowest_fit=0.0, worst_excess_n=0.0, fits=[],
-                             effort_n=[], baseline_n=list(baseline_n), first_frame=rgb)
+                             effort_n=[], baseline_n=[], first_frame=rgb)
         if found is None:
             result.lost = True
             world.release()
@@ -180,11 +176,23 @@ class BoxSession:
         result.worst_excess_n = verdict["worst_excess_n"]
         result.fits = list(verdict["fits"])
         result.effort_n = list(verdict["effort_n"])
+        result.baseline_n = list(verdict["baseline_n"])
         result.hinges_scored = verdict["hinges_scored"]
         result.tracked = [(s["T_cam_box"], float(s["hinge_angles"][0])) for s in verdict["states"]]
         result.truth = truths[:len(result.tracked)]
         result.first_prepared = prepared
         return result
+
+    def placement(self, hinge):
+        """Fig. 6.6: where the box goes to test the potential hinge (first, second) of this numbering, so that
+        the hinge lies on the ideal hinge line with the larger side held: (start, the edge points renumbered
+        from start, the hinge in that numbering, T_world_box)."""
+        start = self.core.start_for_held_larger_side(self.points, *hinge)
+        points = np.roll(self.points, -start, axis=0)
+        tested = self.core.renumbered_hinge(hinge[0], hinge[1], start, len(self.points))
+        believed = planar_pose(*self.core.pose_for_hinge(list(points[tested[0]]), list(points[tested[1]]),
+                                                         list(IDEAL_HINGE[0]), list(IDEAL_HINGE[1])), THICKNESS_M)
+        return start, points, tested, believed
 
     def _side_point(self, points, tested, T_world_box, flap_side, depth_m):
         """A world point depth_m from the hinge's middle into its flap side or its held side."""
