@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from amb_harness.benches.icp import install_peer
+from amb_harness.peers import install_peer
 from amb_harness.paths import BUILD
 
 DESCRIPTION = "box tracker ms/frame on one core (640x480, edges included) and DIRECT-L against NLopt's"
@@ -39,7 +39,7 @@ TRACKING_TOLERANCE = 1e-3
 
 def import_nlopt():
     """nlopt (pinned), installed into build/peers/nlopt the first time the bench needs it."""
-    folder = str(install_peer(NLOPT_REQUIREMENT, "nlopt"))
+    folder = str(install_peer(NLOPT_REQUIREMENT, "nlopt", "box"))
     if folder not in sys.path:
         sys.path.append(folder)  # after .venv, so the project's numpy is the one imported
     return importlib.import_module("nlopt")

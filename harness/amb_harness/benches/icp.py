@@ -29,35 +29,23 @@ import numpy as np
 
 from amb_harness.hand_model_pipeline import build_from_recording, record_arm_motion, record_wrist_turn, rotation_angle_deg
 from amb_harness.paths import BUILD
+from amb_harness.peers import install_peer
 from amb_harness.robot_description import load_robot_description
 
 DESCRIPTION = "hand tracking ms/frame (640x480, 20k surfels) against Open3D point-to-plane ICP and OpenCV ICP odometry"
 
 OPEN3D_REQUIREMENT = "open3d-cpu==0.20.0"
 OPENCV_REQUIREMENT = "opencv-contrib-python-headless==4.14.0.94"
-PEERS = BUILD / "peers"
 MODEL_SURFELS = 20000
 ARENA_SURFELS = 65536
 REPETITIONS = 7
 ALLOCATION_COUNTER = BUILD / "tests" / "libcore_icp_allocations"
 
 
-def install_peer(requirement, folder):
-    """Installs a pinned peer into build/peers/<folder> (not into .venv) the first time; returns the folder."""
-    target = PEERS / folder
-    marker = target / ".installed"
-    if not marker.exists() or marker.read_text() != requirement:
-        print(f"amb bench icp: installing the peer {requirement} into {target}", file=sys.stderr)
-        subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--upgrade", "--target", str(target),
-                        *([] if folder == "open3d" else ["--no-deps"]), requirement], check=True, stdout=sys.stderr)
-        marker.write_text(requirement)
-    return target
-
-
 def import_open3d():
     # One thread: Open3D runs its loops through OpenMP, which reads this when it starts.
     os.environ["OMP_NUM_THREADS"] = "1"
-    folder = str(install_peer(OPEN3D_REQUIREMENT, "open3d"))
+    folder = str(install_peer(OPEN3D_REQUIREMENT, "open3d", "icp", with_dependencies=True))
     if folder not in sys.path:
         sys.path.append(folder)  # after .venv, so the project's numpy is the one imported
     open3d = importlib.import_module("open3d")
@@ -66,7 +54,7 @@ def import_open3d():
 
 
 def import_opencv_contrib():
-    folder = str(install_peer(OPENCV_REQUIREMENT, "opencv-contrib"))
+    folder = str(install_peer(OPENCV_REQUIREMENT, "opencv-contrib", "icp"))
     if "cv2" in sys.modules and not sys.modules["cv2"].__file__.startswith(folder):
         raise RuntimeError("amb bench icp: another cv2 was imported first; run the bench in its own process")
     if folder not in sys.path:
