@@ -66,9 +66,16 @@ def centring_path(job):
     scene = make_scene(description, seed, distractors=False)
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
         result = amb_core.centre_hand(SimRobot(world), SimCamera(world), behaviour_config(description))
-        x0, y0, x1, y1 = hand_box(world.frame_truth().hand_mask)
+        return path_of(result, world)
+
+
+def path_of(result, world):
+    """A CentreHand result as a centring path of Fig. 4.11: the hand's centre as measured by each
+    LocateHandWithWave, and the true centre in `world` (where the result ended; None out of view)."""
+    box = hand_box(world.frame_truth().hand_mask)
     return {"measured": [location["centre"] for location in result["locations"] if location["outcome"] == "found"],
-            "true_end": (0.5 * (x0 + x1), 0.5 * (y0 + y1)), "iterations": result["iterations"]}
+            "true_end": (0.5 * (box[0] + box[2]), 0.5 * (box[1] + box[3])) if box else None,
+            "iterations": result["iterations"]}
 
 
 def hand_blocks(location, shape):
@@ -190,12 +197,13 @@ def draw_centring_paths(paths, camera, path, background=None):
     if background is not None:
         axes.imshow(background, cmap="gray", vmin=0, vmax=255)
     for k, run in enumerate(paths):
-        measured = np.array(run["measured"])
+        measured = np.array(run["measured"], float).reshape(-1, 2)
         line, = axes.plot(measured[:, 0], measured[:, 1], marker="o", markersize=4,
                           label=f"start {k + 1}: {run['iterations']} steps")
         for step, (u, v) in enumerate(measured):
             axes.annotate(str(step), (u, v), textcoords="offset points", xytext=(4, 4), fontsize=7, color=line.get_color())
-        axes.plot(*run["true_end"], marker="x", markersize=8, color=line.get_color())
+        if run["true_end"] is not None:
+            axes.plot(*run["true_end"], marker="x", markersize=8, color=line.get_color())
     for radius in (10, 20):
         axes.add_patch(Circle((camera.cx, camera.cy), radius, fill=False, linestyle=":", color="grey"))
     axes.plot(camera.cx, camera.cy, marker="+", markersize=14, color="black")
