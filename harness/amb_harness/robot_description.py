@@ -4,9 +4,12 @@ their limits, encoders and CAN nodes) beside an MJCF model of the bodies, joints
 The angles are the robot's own: zero is where the incremental encoder reads zero after homing. Every
 key is checked; a missing, mistyped or out-of-range value raises RobotDescriptionError naming the file
 and the key, e.g. ``bert.toml: joint[3] (shoulder_abduction).max_speed_rad_s: must be > 0, got -1``.
-The MJCF must hold every joint of the TOML (as a hinge, each further along the chain than the joint
+A joint is revolute unless its table says ``type = "prismatic"``; a prismatic joint's keys are in metres
+(lower_m, upper_m, max_speed_m_s, max_accel_m_s2, homing_uncertainty_m) and its encoder turns a lead
+screw (lead_m: travel per revolution of the gear's output). The MJCF must hold every joint of the TOML
+(a hinge for a revolute joint, a slide for a prismatic one, each further along the chain than the joint
 before it in its group), the hand and camera bodies, a camera in the camera body and a keyframe named
-``start``: the default start pose, true joint angles where the hand is in view.
+``start``: the default start pose, true joint positions where the hand is in view.
 """
 import math
 import tomllib
@@ -38,10 +41,24 @@ class CameraSpec:
     projector_baseline_m: float
 
 
+REVOLUTE, PRISMATIC = "revolute", "prismatic"
+JOINT_TYPES = {REVOLUTE: "hinge", PRISMATIC: "slide"}   # the MJCF joint type of each
+# The TOML keys of the joint quantities in each type's unit, by JointSpec field.
+UNIT_KEYS = {
+    REVOLUTE: {"lower_rad": "lower_rad", "upper_rad": "upper_rad", "max_speed_rad_s": "max_speed_rad_s",
+               "max_accel_rad_s2": "max_accel_rad_s2", "homing_uncertainty_rad": "homing_uncertainty_rad"},
+    PRISMATIC: {"lower_rad": "lower_m", "upper_rad": "upper_m", "max_speed_rad_s": "max_speed_m_s",
+                "max_accel_rad_s2": "max_accel_m_s2", "homing_uncertainty_rad": "homing_uncertainty_m"},
+}
+
+
 @dataclass(frozen=True)
 class JointSpec:
+    """One joint. Its positions, speeds and accelerations are in the joint's unit: radians for a revolute
+    joint, metres for a prismatic one (the fields keep the revolute names, as the firmware's do)."""
     name: str
     group: str
+    type: str                   # REVOLUTE or PRISMATIC
     lower_rad: float
     upper_rad: float
     max_speed_rad_s: float
@@ -50,11 +67,18 @@ class JointSpec:
     encoder_counts_per_rev: int
     gear_ratio: float
     can_node_id: int
+    lead_m: float = 0.0         # prismatic: travel per revolution of the gear's output
+
+    @property
+    def unit(self):
+        return "m" if self.type == PRISMATIC else "rad"
 
     @property
     def encoder_count_rad(self):
-        """The joint angle of one encoder count (counts are per motor revolution, before the gear)."""
-        return 2.0 * math.pi / (self.encoder_counts_per_rev * self.gear_ratio)
+        """The joint motion of one encoder count, in the joint's unit (counts are per motor revolution,
+        before the gear; a prismatic joint's gear turns a lead screw)."""
+        per_output_revolution = self.lead_m if self.type == PRISMATIC else 2.0 * math.pi
+        return per_output_revolution / (self.encoder_counts_per_rev * self.gear_ratio)
 
 
 @dataclass(frozen=True)
@@ -66,7 +90,7 @@ class RobotDescription:
     camera_body: str
     camera: CameraSpec
     joints: tuple               # JointSpec, in kinematic order
-    start_positions_rad: tuple  # true joint angles of the MJCF keyframe "start", in joint order
+    start_positions_rad: tuple  # true joint positions of the MJCF keyframe "start", in joint order
 
     @property
     def joint_names(self):
@@ -200,28 +224,50 @@ def _joint(table, index, where):
 
     def key(field):
         return where.key(f"joint[{index}] ({name}).{field}")
+    joint_type = table.get("type", REVOLUTE)
+    if not isinstance(joint_type, str) or joint_type not in UNIT_KEYS:
+        raise RobotDescriptionError(f"{key('type')}: must be one of {sorted(UNIT_KEYS)}, got {joint_type!r}")
+    names = UNIT_KEYS[joint_type]
+    _refuse_other_units(table, joint_type, key)
+    prismatic = joint_type == PRISMATIC
     joint = JointSpec(
-        name=name, group=_string(table, "group", key("group")),
-        lower_rad=_number(table, "lower_rad", key("lower_rad")),
-        upper_rad=_number(table, "upper_rad", key("upper_rad")),
-        max_speed_rad_s=_number(table, "max_speed_rad_s", key("max_speed_rad_s"), positive=True),
-        max_accel_rad_s2=_number(table, "max_accel_rad_s2", key("max_accel_rad_s2"), positive=True),
-        homing_uncertainty_rad=_number(table, "homing_uncertainty_rad", key("homing_uncertainty_rad"),
+        name=name, group=_string(table, "group", key("group")), type=joint_type,
+        lower_rad=_number(table, names["lower_rad"], key(names["lower_rad"])),
+        upper_rad=_number(table, names["upper_rad"], key(names["upper_rad"])),
+        max_speed_rad_s=_number(table, names["max_speed_rad_s"], key(names["max_speed_rad_s"]), positive=True),
+        max_accel_rad_s2=_number(table, names["max_accel_rad_s2"], key(names["max_accel_rad_s2"]), positive=True),
+        homing_uncertainty_rad=_number(table, names["homing_uncertainty_rad"], key(names["homing_uncertainty_rad"]),
                                        non_negative=True),
         encoder_counts_per_rev=_integer(table, "encoder_counts_per_rev", key("encoder_counts_per_rev"), minimum=1),
         gear_ratio=_number(table, "gear_ratio", key("gear_ratio"), positive=True),
-        can_node_id=_integer(table, "can_node_id", key("can_node_id"), minimum=1, maximum=127))
+        can_node_id=_integer(table, "can_node_id", key("can_node_id"), minimum=1, maximum=127),
+        lead_m=_number(table, "lead_m", key("lead_m"), positive=True) if prismatic else 0.0)
+    if not prismatic and "lead_m" in table:
+        raise RobotDescriptionError(f"{key('lead_m')}: only a prismatic joint has a lead screw")
+    lower, upper = names["lower_rad"], names["upper_rad"]
     # Sec. 5.1.1 takes, without loss of generality, lower <= 0 <= upper: zero is inside the range.
     if joint.lower_rad > 0:
         raise RobotDescriptionError(
-            f"{key('lower_rad')}: must be <= 0 (zero is inside the range), got {joint.lower_rad}")
+            f"{key(lower)}: must be <= 0 (zero is inside the range), got {joint.lower_rad}")
     if joint.upper_rad < 0:
         raise RobotDescriptionError(
-            f"{key('upper_rad')}: must be >= 0 (zero is inside the range), got {joint.upper_rad}")
+            f"{key(upper)}: must be >= 0 (zero is inside the range), got {joint.upper_rad}")
     if joint.upper_rad <= joint.lower_rad:
         raise RobotDescriptionError(
-            f"{key('upper_rad')}: must be > lower_rad ({joint.lower_rad}), got {joint.upper_rad}")
+            f"{key(upper)}: must be > {lower} ({joint.lower_rad}), got {joint.upper_rad}")
     return joint
+
+
+def _refuse_other_units(table, joint_type, key):
+    """A key in another joint type's unit (e.g. lower_rad on a prismatic joint) is an error naming it."""
+    for other_type, other_names in UNIT_KEYS.items():
+        if other_type == joint_type:
+            continue
+        for field, other in other_names.items():
+            if other in table and other != UNIT_KEYS[joint_type][field]:
+                unit = "metres" if joint_type == PRISMATIC else "radians"
+                raise RobotDescriptionError(
+                    f"{key(other)}: a {joint_type} joint's values are in {unit}: use {UNIT_KEYS[joint_type][field]}")
 
 
 def _check_unique(joints, field, where):
@@ -257,8 +303,9 @@ def _check_model(model_path, joints, hand_body, camera_body, where):
     for index, joint in enumerate(joints):
         key = where.key(f"joint[{index}] ({joint.name}).name")
         joint_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, joint.name)
-        if joint_id < 0 or model.jnt_type[joint_id] != mujoco.mjtJoint.mjJNT_HINGE:
-            raise RobotDescriptionError(f"{key}: no hinge joint named '{joint.name}' in {mjcf}")
+        if joint_id < 0 or _mjcf_joint_type(model, mujoco, joint_id) != joint.type:
+            raise RobotDescriptionError(f"{key}: no {JOINT_TYPES[joint.type]} joint named '{joint.name}' in "
+                                        f"{mjcf}{_type_hint(model, mujoco, joint_id)}")
         body = model.jnt_bodyid[joint_id]
         if not any(_is_ancestor(model, body, moved) for moved in bodies.values()):
             raise RobotDescriptionError(f"{key}: moves neither '{hand_body}' nor '{camera_body}' in {mjcf}")
@@ -273,6 +320,20 @@ def _check_model(model_path, joints, hand_body, camera_body, where):
         if name not in described:
             raise RobotDescriptionError(f"{mjcf}: joint '{name}' is not described in {where.file_name}")
     return _start_pose(model, mujoco, joints, where, mjcf)
+
+
+def _mjcf_joint_type(model, mujoco, joint_id):
+    """REVOLUTE or PRISMATIC for an MJCF hinge or slide; None for another type (ball, free)."""
+    for joint_type, mjcf_type in JOINT_TYPES.items():
+        if model.jnt_type[joint_id] == getattr(mujoco.mjtJoint, f"mjJNT_{mjcf_type.upper()}"):
+            return joint_type
+    return None
+
+
+def _type_hint(model, mujoco, joint_id):
+    """Says what the TOML should say of a joint the MJCF has with another type it can describe."""
+    found = _mjcf_joint_type(model, mujoco, joint_id) if joint_id >= 0 else None
+    return f" (it is a {JOINT_TYPES[found]}: type = \"{found}\")" if found else ""
 
 
 def _is_ancestor(model, ancestor, body):
@@ -292,13 +353,13 @@ def _start_pose(model, mujoco, joints, where, mjcf):
     qpos = model.key_qpos[key_id]
     start = []
     for joint in joints:
-        angle = float(qpos[model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, joint.name)]])
+        position = float(qpos[model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, joint.name)]])
         # The encoder then reads inside the limits whatever the power-on offset (within alpha).
         low = joint.lower_rad + joint.homing_uncertainty_rad
         high = joint.upper_rad - joint.homing_uncertainty_rad
-        if not low <= angle <= high:
+        if not low <= position <= high:
             raise RobotDescriptionError(
-                f"{mjcf}: keyframe '{START_KEYFRAME}' puts {joint.name} at {angle} rad, outside the limits less "
-                f"the homing uncertainty [{low:.4f}, {high:.4f}] of {where.file_name}")
-        start.append(angle)
+                f"{mjcf}: keyframe '{START_KEYFRAME}' puts {joint.name} at {position} {joint.unit}, outside the "
+                f"limits less the homing uncertainty [{low:.4f}, {high:.4f}] of {where.file_name}")
+        start.append(position)
     return tuple(start)

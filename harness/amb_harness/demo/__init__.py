@@ -12,4 +12,4 @@ class Figure:
     unit: str = ""
 
 
-LAYERS = ["wave_episode"]
+LAYERS = ["wave_episode", "find_and_centre", "box", "hand_model", "kinematics"]

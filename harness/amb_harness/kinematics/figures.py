@@ -42,12 +42,21 @@ def draw_model(rgb, model, camera, path):
 
 def skeleton_points(model):
     """A point on each joint's axis for drawing: the one nearest the previous joint's (the camera's origin
-    for the first), so that the chain runs through the joints rather than past the hand."""
+    for the first), so that the chain runs through the joints rather than past the hand. A prismatic
+    joint's axis has a direction alone: it is drawn where the chain reaches the next joint (or the hand)."""
     previous, points = np.zeros(3), []
     for joint in model.joints:
+        if joint["type"] == "prismatic":
+            points.append(None)
+            continue
         point, direction = np.asarray(joint["point"]), np.asarray(joint["direction"])
         previous = point + ((previous - point) @ direction) * direction
         points.append(previous)
+    following = model.T_cam_hand_reference[:3, 3]
+    for k in reversed(range(len(points))):
+        if points[k] is None:
+            points[k] = following
+        following = points[k]
     return points
 
 

@@ -138,16 +138,16 @@ class JointProfiles:
         plans = []
         for joint, axis, target, speed, offset in zip(self.joints, self._axes, targets, speeds, self.offsets):
             if not 0 < speed <= joint.max_speed_rad_s:
-                raise ValueError(f"{joint.name}: profile speed {speed} rad/s must be in (0, "
+                raise ValueError(f"{joint.name}: profile speed {speed} {joint.unit}/s must be in (0, "
                                  f"{joint.max_speed_rad_s}] (max_speed_rad_s)")
             if not joint.lower_rad <= target <= joint.upper_rad:
-                raise JointLimitError(f"{joint.name}: target {target:.6g} rad is outside the joint limits "
+                raise JointLimitError(f"{joint.name}: target {target:.6g} {joint.unit} is outside the joint limits "
                                       f"[{joint.lower_rad}, {joint.upper_rad}]")
             # The hardware's range is in the true frame: before homing, a target inside the limits may
             # still drive the joint into its end stop by the hidden offset (Sec. 5.1.1).
             if not joint.lower_rad <= target + offset <= joint.upper_rad:
-                raise JointLimitError(f"{joint.name}: target {target:.6g} rad would drive the joint to "
-                                      f"{target + offset:.6g} rad, past its end stop; before homing, keep "
+                raise JointLimitError(f"{joint.name}: target {target:.6g} {joint.unit} would drive the joint to "
+                                      f"{target + offset:.6g} {joint.unit}, past its end stop; before homing, keep "
                                       f"targets inside the exploratory joint space")
             plans.append(axis.plan(time, target, speed, joint.max_accel_rad_s2))
         for axis, plan in zip(self._axes, plans):

@@ -109,8 +109,9 @@ class SimWorld:
                           depth_noise_free_m=self._depth_noise_free.copy())
 
     def robot_truth(self):
-        """The truth of the robot: its hidden homing offsets; every joint's axis (unit direction and a
-        point, metres) in the camera frame with all joints at zero, and T_base_cam there; the hand mesh
+        """The truth of the robot: its hidden homing offsets; every joint's type (revolute or prismatic)
+        and axis (unit direction and a point, metres; a prismatic joint's point is where its slide is
+        anchored) in the camera frame with all joints at zero, and T_base_cam there; the hand mesh
         (vertices in the hand frame, triangle faces) as rendered."""
         zero_pose = mujoco.MjData(self.model)
         mujoco.mj_kinematics(self.model, zero_pose)
@@ -122,6 +123,7 @@ class SimWorld:
         vertices, faces = hand_mesh_from_model(self.model, self._hand_body)
         return {"joint_names": self.description.joint_names,
                 "homing_offsets": self._profiles.offsets.copy(),
+                "joint_types": [joint.type for joint in self.description.joints],
                 "joint_axis_directions": directions, "joint_axis_points": points,
                 "T_base_cam_zero": T_base_cam,
                 "hand_vertices": vertices, "hand_faces": faces}
