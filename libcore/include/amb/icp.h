@@ -8,7 +8,8 @@
  * moved into the camera frame by the current estimate, kept when its normal faces the camera, projected to
  * a pixel and matched to the frame's point at that pixel; when several model points land on one pixel a
  * z-buffer lets the nearest win. That costs O(M) for M model points. Pairs too far apart or whose normals
- * disagree are outliers. Each iteration re-matches and takes one point-to-plane step. It has converged
+ * disagree are outliers. Each iteration re-matches (after a step within ten times the thresholds below, it
+ * keeps the matches and only re-projects them) and takes one point-to-plane step. It has converged
  * (over all model points, after an optional coarse phase on a subset) when a step turns the model by less
  * than converged_rotation_rad and moves its centroid by less than
  * converged_translation_m, or when two successive steps cancel to within those thresholds (the estimate

@@ -21,14 +21,31 @@ struct ChunkProjection {
     std::int32_t pixel[kChunk];  // -1: behind the camera, facing away or outside the image
 };
 
+// The camera's intrinsics in single precision.
+struct Pinhole {
+    explicit Pinhole(const amb_intrinsics &k)
+        : fx(static_cast<float>(k.fx)), fy(static_cast<float>(k.fy)), cx(static_cast<float>(k.cx)),
+          cy(static_cast<float>(k.cy)), width(k.width), height(k.height) {}
+    float fx, fy, cx, cy;
+    std::int32_t width, height;
+};
+
+// Model point q's depth z in the camera frame r q + t, and where it projects (u, v).
+inline void project(const Eigen::Matrix3f &r, const Eigen::Vector3f &t, const Pinhole &k, const float *q, float &z,
+                    float &u, float &v) {
+    const float x = r(0, 0) * q[0] + r(0, 1) * q[1] + r(0, 2) * q[2] + t.x();
+    const float y = r(1, 0) * q[0] + r(1, 1) * q[1] + r(1, 2) * q[2] + t.y();
+    z = r(2, 0) * q[0] + r(2, 1) * q[1] + r(2, 2) * q[2] + t.z();
+    const float inv_z = 1.0f / z;
+    u = k.fx * x * inv_z + k.cx, v = k.fy * y * inv_z + k.cy;
+}
+
 }  // namespace
 
 std::int32_t associate_projectively(const amb_oriented_points &model, const ModelPose &pose, const DepthCloud &frame,
                                     float *nearest_depth, std::int32_t *model_of_point, const Projections *projections,
                                     std::int32_t stride) {
-    const amb_intrinsics &k = frame.camera();
-    const float fx = static_cast<float>(k.fx), fy = static_cast<float>(k.fy);
-    const float cx = static_cast<float>(k.cx), cy = static_cast<float>(k.cy);
+    const Pinhole k(frame.camera());
     // Pixel (i, j) covers [i - 1/2, i + 1/2) x [j - 1/2, j + 1/2).
     const float u_end = static_cast<float>(k.width) - 0.5f, v_end = static_cast<float>(k.height) - 0.5f;
     const std::int32_t width = k.width;
@@ -49,12 +66,9 @@ std::int32_t associate_projectively(const amb_oriented_points &model, const Mode
         const float *normal = model.normals + 3 * static_cast<std::ptrdiff_t>(first);
         for (std::int32_t c = 0; c < n; ++c) {
             const float *q = position + 3 * stride * c, *m = normal + 3 * stride * c;
-            const float x = r(0, 0) * q[0] + r(0, 1) * q[1] + r(0, 2) * q[2] + t.x();
-            const float y = r(1, 0) * q[0] + r(1, 1) * q[1] + r(1, 2) * q[2] + t.y();
-            const float z = r(2, 0) * q[0] + r(2, 1) * q[1] + r(2, 2) * q[2] + t.z();
+            float z, u, v;
+            project(r, t, k, q, z, u, v);
             const float facing = m[0] * (camera.x() - q[0]) + m[1] * (camera.y() - q[1]) + m[2] * (camera.z() - q[2]);
-            const float inv_z = 1.0f / z;
-            const float u = fx * x * inv_z + cx, v = fy * y * inv_z + cy;
             const bool usable = facing > 0.0f && z > 0.0f && u >= -0.5f && v >= -0.5f && u < u_end && v < v_end;
             // The pixel whose centre is nearest (u + 1/2 >= 0 when usable, so truncation rounds down).
             const std::int32_t pixel = static_cast<std::int32_t>(usable ? v + 0.5f : 0.0f) * width +
@@ -75,6 +89,18 @@ std::int32_t associate_projectively(const amb_oriented_points &model, const Mode
         }
     }
     return visible;
+}
+
+void reproject_matches(const amb_oriented_points &model, const ModelPose &pose, const DepthCloud &frame,
+                       const std::int32_t *model_of_point, const Projections &projections) {
+    const Pinhole k(frame.camera());
+    for (std::int32_t j = 0; j < frame.size(); ++j) {
+        const std::int32_t i = model_of_point[j];
+        if (i < 0) continue;
+        float z;
+        project(pose.rotation, pose.translation, k, model.positions + 3 * static_cast<std::ptrdiff_t>(i), z,
+                projections.u[j], projections.v[j]);
+    }
 }
 
 bool interpolate_frame(const DepthCloud &frame, float u, float v, Eigen::Vector3f &point, Eigen::Vector3f &normal) {

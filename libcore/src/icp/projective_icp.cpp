@@ -9,6 +9,8 @@
 namespace amb {
 namespace {
 
+constexpr double kKeepMatchesScale = 10.0;
+
 // The model's centroid: the pivot of the linearised rotation.
 Eigen::Vector3d centroid(const amb_oriented_points &model) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -72,12 +74,16 @@ int ProjectiveIcp::align(const amb_oriented_points &model, const DepthCloud &fra
     const Eigen::Vector3d model_centroid = centroid(model);
     const float *points = frame.points(), *normals = frame.normals();
     Matrix4 T = T_guess, previous_step = Matrix4::Identity();
-    std::int32_t stride = config_.coarse_stride > 1 ? config_.coarse_stride : 1;
+    std::int32_t stride = config_.coarse_stride > 1 ? config_.coarse_stride : 1, visible = 0;
+    bool reassociate = true;
     for (std::int32_t iteration = 1; iteration <= config_.max_iterations; ++iteration) {
         const ModelPose pose{T.topLeftCorner<3, 3>().cast<float>(), T.topRightCorner<3, 1>().cast<float>()};
         const Projections projections{projected_u_, projected_v_};
-        const std::int32_t visible = associate_projectively(model, pose, frame, nearest_depth_, model_of_point_,
-                                                            config_.subpixel_matching ? &projections : nullptr, stride);
+        if (reassociate)
+            visible = associate_projectively(model, pose, frame, nearest_depth_, model_of_point_,
+                                             config_.subpixel_matching ? &projections : nullptr, stride);
+        else if (config_.subpixel_matching)
+            reproject_matches(model, pose, frame, model_of_point_, projections);
         // Eq. 4.9: eta(i) = 1 for a model point matched to a frame point that passes the outlier tests.
         const Eigen::Vector3d pivot = T.topLeftCorner<3, 3>() * model_centroid + T.topRightCorner<3, 1>();
         PointToPlaneSystem system(pivot);
@@ -115,9 +121,12 @@ int ProjectiveIcp::align(const amb_oriented_points &model, const DepthCloud &fra
             return rotation_angle(motion) < scale * config_.converged_rotation_rad &&
                    moved < scale * config_.converged_translation_m;
         };
+        // A step within kKeepMatchesScale times the thresholds moves the model by a fraction of a pixel: the matches
+        // stay as they are, and only their projections follow the pose.
+        reassociate = !small(step, kKeepMatchesScale);
         if (stride > 1) {
             // The coarse phase ends when its steps come within ten times the thresholds.
-            if (small(step, 10.0)) stride = 1;
+            if (small(step, 10.0)) stride = 1, reassociate = true;
             continue;
         }
         // Converged when a step, or two successive steps together (the estimate alternating between two

@@ -38,6 +38,11 @@ std::int32_t associate_projectively(const amb_oriented_points &model, const Mode
                                     float *nearest_depth, std::int32_t *model_of_point, const Projections *projections,
                                     std::int32_t stride = 1);
 
+// The projections of the matches in model_of_point (as associate_projectively left them) for a new pose, the
+// matches kept: for the motions of a fraction of a pixel near convergence, which leave them as they are.
+void reproject_matches(const amb_oriented_points &model, const ModelPose &pose, const DepthCloud &frame,
+                       const std::int32_t *model_of_point, const Projections &projections);
+
 // The frame's surface at image position (u, v): the bilinear interpolation of the points and normals of the
 // four pixels around it. False, leaving point and normal alone, unless all four pixels hold points.
 bool interpolate_frame(const DepthCloud &frame, float u, float v, Eigen::Vector3f &point, Eigen::Vector3f &normal);

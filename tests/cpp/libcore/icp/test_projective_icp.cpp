@@ -2,6 +2,7 @@
 // accuracy, the z-buffer, outlier rejection, lost and not-converged statuses, no allocation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -170,6 +171,37 @@ TEST(ProjectiveIcp, AssociationEqualsABruteForceZBufferForEveryStride) {
         // Float against double may round a point lying on a pixel's edge to the other pixel: at most 0.1%.
         EXPECT_LE(differ, matched / 1000 + 1) << "stride " << stride;
     }
+}
+
+TEST(ProjectiveIcp, KeptMatchesAreReprojectedWhereTheModelNowProjects) {
+    // After a small motion the matches are kept and only their projections move: they must land where the
+    // pinhole model puts the matched model points at the new pose, computed here in double precision.
+    TrackingScenario s;
+    const Rendering r = s.scene.render(kinect_camera(), s.T_start);
+    const amb_depth_image depth = r.depth_view();
+    ASSERT_EQ(amb_cloud_from_depth(s.cloud, &depth), AMB_OK);
+    const amb_oriented_points model = s.model.view();
+    const int32_t n = amb_cloud_size(s.cloud);
+    std::vector<float> nearest(n), u(n), v(n);
+    std::vector<int32_t> match(n);
+    const amb::Projections projections{u.data(), v.data()};
+    const Eigen::Isometry3d start = s.T_start;
+    amb::associate_projectively(model, {start.linear().cast<float>(), start.translation().cast<float>()}, *s.cloud.handle,
+                                nearest.data(), match.data(), &projections);
+    const Eigen::Isometry3d moved = s.moved(pose({0, 1, 0}, 0.002, {0.0003, 0, 0}));
+    amb::reproject_matches(model, {moved.linear().cast<float>(), moved.translation().cast<float>()}, *s.cloud.handle,
+                           match.data(), projections);
+    int32_t matched = 0;
+    double worst_px = 0;
+    for (int32_t j = 0; j < n; ++j) {
+        if (match[j] < 0) continue;
+        ++matched;
+        const Eigen::Vector3d p = moved * Eigen::Map<const Eigen::Vector3f>(model.positions + 3 * match[j]).cast<double>();
+        const double pu = 525.0 * p.x() / p.z() + 319.5, pv = 525.0 * p.y() / p.z() + 239.5;
+        worst_px = std::max({worst_px, std::abs(u[j] - pu), std::abs(v[j] - pv)});
+    }
+    ASSERT_GT(matched, 4000);
+    EXPECT_LT(worst_px, 1e-3);
 }
 
 TEST(ProjectiveIcp, TheCoarsePhaseEndsAtTheSameEstimate) {
