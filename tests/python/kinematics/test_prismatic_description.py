@@ -1,7 +1,5 @@
 """The prismatic robot description (robots/bert_rail): a slide joint's keys are in metres, its type agrees
 with the MJCF's, and a key in the wrong unit or a wrong type is refused naming the file and the key."""
-import re
-import shutil
 
 import pytest
 
@@ -22,22 +20,10 @@ def test_bert_rail_loads_with_a_prismatic_rail_before_the_arm():
 
 
 @pytest.fixture
-def rail_copy(tmp_path):
-    """bert_rail.toml and .xml beside a copy of bert.xml (which the rail's MJCF attaches the arm from);
+def rail_copy(robot_files):
+    """bert_rail.toml and .xml beside a copy of bert/ (whose bert.xml the rail's MJCF attaches the arm from);
     edit(pattern, replacement, file) rewrites the first match."""
-    (tmp_path / "rail").mkdir()
-    (tmp_path / "bert").mkdir()
-    shutil.copy(ROBOTS / "bert" / "bert.xml", tmp_path / "bert" / "bert.xml")
-    for name in ("bert_rail.toml", "bert_rail.xml"):
-        shutil.copy(RAIL / name, tmp_path / "rail" / name)
-
-    def edit(pattern, replacement, file_name="bert_rail.toml"):
-        path = tmp_path / "rail" / file_name
-        text, replaced = re.subn(pattern, replacement, path.read_text(), count=1, flags=re.M)
-        assert replaced == 1, f"{pattern!r} not found in {file_name}"
-        path.write_text(text)
-        return tmp_path / "rail" / "bert_rail.toml"
-    return edit
+    return robot_files("bert_rail", "bert")
 
 
 def refused(path):

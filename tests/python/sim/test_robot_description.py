@@ -1,11 +1,9 @@
 """The robot description: BERT loads; a corrupt TOML or MJCF is refused naming the file and the key."""
 import math
-import re
-import shutil
 
 import pytest
 
-from amb_harness.robot_description import (DEFAULT_ROBOT, RobotDescriptionError, exploratory_limits,
+from amb_harness.robot_description import (RobotDescriptionError, exploratory_limits,
                                            load_robot_description)
 
 
@@ -35,18 +33,9 @@ def test_encoder_count_is_one_motor_count_through_the_gear(description):
 
 
 @pytest.fixture
-def robot_copy(tmp_path):
+def robot_copy(robot_files):
     """A copy of bert.toml and bert.xml to corrupt; edit(pattern, replacement, file) rewrites one line."""
-    for name in ("bert.toml", "bert.xml"):
-        shutil.copy(DEFAULT_ROBOT.parent / name, tmp_path / name)
-
-    def edit(pattern, replacement, file_name="bert.toml", count=1):
-        path = tmp_path / file_name
-        text, replaced = re.subn(pattern, replacement, path.read_text(), count=count, flags=re.M)
-        assert replaced == count, f"{pattern!r} not found in {file_name}"
-        path.write_text(text)
-        return tmp_path / "bert.toml"
-    return edit
+    return robot_files("bert")
 
 
 def refused(path):
