@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "aligned_memory.hpp"
 #include "amb/amb.h"
+#include "component.hpp"
 #include "status.hpp"
 
 namespace py = pybind11;
@@ -35,24 +35,6 @@ amb_flow_subpixel subpixel_named(const std::string &name) {
     if (name == "equiangular") return AMB_FLOW_SUBPIXEL_EQUIANGULAR;
     throw ::py::value_error("subpixel '" + name + "' is not one of none, parabola, equiangular");
 }
-
-// A component's memory and handle, created from a checked configuration.
-template <class Handle, class Config>
-struct Component {
-    template <class Check, class Bytes, class Init>
-    Component(const Config &c, Check check_config, Bytes bytes_required, Init init) : config(c), memory(checked(c, check_config, bytes_required)) {
-        check(init(memory.data(), memory.size(), &config, &handle), "init");
-    }
-    template <class Check, class Bytes>
-    static std::size_t checked(const Config &c, Check check_config, Bytes bytes_required) {
-        char why[AMB_ERROR_TEXT_BYTES];
-        check(check_config(&c, why, sizeof why), why);
-        return bytes_required(&c);
-    }
-    Config config;
-    AlignedMemory memory;
-    Handle *handle = nullptr;
-};
 
 class PyBlockFlow {
 public:
@@ -88,7 +70,7 @@ public:
     const amb_block_flow *handle() const { return flow_.handle; }
 
 private:
-    Component<amb_block_flow, amb_block_flow_config> flow_;
+    OwnedComponent<amb_block_flow, amb_block_flow_config> flow_;
 };
 
 ::py::dict component_dict(const amb_wave_component &c) {
@@ -161,7 +143,7 @@ public:
     int frames() const { return amb_wave_frames(wave_.handle); }
 
 private:
-    Component<amb_wave, amb_wave_config> wave_;
+    OwnedComponent<amb_wave, amb_wave_config> wave_;
 };
 
 class PyTemplateTracker {
@@ -199,7 +181,7 @@ public:
     }
 
 private:
-    Component<amb_template_tracker, amb_template_tracker_config> tracker_;
+    OwnedComponent<amb_template_tracker, amb_template_tracker_config> tracker_;
 };
 
 }  // namespace

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "aligned_memory.hpp"
 #include "arrays.hpp"
 #include "cloud.hpp"
+#include "component.hpp"
 #include "status.hpp"
 
 namespace py = pybind11;
@@ -38,9 +38,8 @@ struct IcpResult {
 
 class PyProjectiveIcp {
 public:
-    explicit PyProjectiveIcp(const amb_icp_config &config) : config_(config), memory_(checked_bytes(config_)) {
-        check(amb_icp_init(memory_.data(), memory_.size(), &config_, &icp_), "amb_icp_init");
-    }
+    explicit PyProjectiveIcp(const amb_icp_config &config)
+        : icp_(config, amb_icp_check_config, amb_icp_bytes_required, amb_icp_init) {}
 
     // Lost and not converged are results, not exceptions; bad arguments raise CoreError.
     IcpResult align(const FloatRows &positions, const FloatRows &normals, const PyDepthCloud &frame,
@@ -52,25 +51,17 @@ public:
         int status;
         {
             ::py::gil_scoped_release release;
-            status = amb_icp_align(icp_, &model, frame.handle(), guess.data(), &result);
+            status = amb_icp_align(icp_.handle, &model, frame.handle(), guess.data(), &result);
         }
         if (status != AMB_OK && status != AMB_E_LOST && status != AMB_E_NOT_CONVERGED)
-            check(status, amb_icp_last_error(icp_));
+            check(status, amb_icp_last_error(icp_.handle));
         return {transform_out(result.T_cam_model), result.residual_m, result.inliers, result.visible,
                 result.iterations, result.converged != 0, result.lost != 0, amb_status_name(status)};
     }
-    std::size_t memory_bytes() const { return memory_.size(); }
+    std::size_t memory_bytes() const { return icp_.memory.size(); }
 
 private:
-    static std::size_t checked_bytes(const amb_icp_config &config) {
-        char why[AMB_ERROR_TEXT_BYTES];
-        check(amb_icp_check_config(&config, why, sizeof why), why);
-        return amb_icp_bytes_required(&config);
-    }
-
-    amb_icp_config config_;
-    AlignedMemory memory_;
-    amb_icp *icp_ = nullptr;
+    OwnedComponent<amb_icp, amb_icp_config> icp_;
 };
 
 DoubleArray point_to_point_step(const FloatRows &source, const FloatRows &target) {

@@ -6,9 +6,9 @@
 #include <map>
 #include <string>
 
-#include "aligned_memory.hpp"
 #include "arrays.hpp"
 #include "cloud.hpp"
+#include "component.hpp"
 #include "status.hpp"
 
 namespace py = pybind11;
@@ -23,9 +23,8 @@ std::map<std::string, int> stats_out(const amb_surfel_merge_stats &s) {
 
 class PySurfelModel {
 public:
-    explicit PySurfelModel(const amb_surfel_model_config &config) : config_(config), memory_(checked_bytes(config_)) {
-        check(amb_surfel_model_init(memory_.data(), memory_.size(), &config_, &model_), "amb_surfel_model_init");
-    }
+    explicit PySurfelModel(const amb_surfel_model_config &config)
+        : model_(config, amb_surfel_model_check_config, amb_surfel_model_bytes_required, amb_surfel_model_init) {}
 
     std::map<std::string, int> start(const PyDepthCloud &cloud, const DoubleArray &T_cam_model) {
         return run(amb_surfel_model_start, cloud, T_cam_model);
@@ -52,13 +51,13 @@ public:
             k = confirmations.cast<decltype(k)>();
             if (k.ndim() != 1 || k.shape(0) != n) throw ::py::value_error("confirmations must have n elements");
         }
-        check(amb_surfel_model_set(model_, static_cast<int32_t>(n), positions.data(), normals.data(), radii.data(),
+        check(amb_surfel_model_set(model_.handle, static_cast<int32_t>(n), positions.data(), normals.data(), radii.data(),
                                    colours.is_none() ? nullptr : c.data(), confirmations.is_none() ? nullptr : k.data()),
-              amb_surfel_model_last_error(model_));
+              amb_surfel_model_last_error(model_.handle));
     }
 
-    const amb_surfel_model *handle() const { return model_; }
-    std::size_t memory_bytes() const { return memory_.size(); }
+    const amb_surfel_model *handle() const { return model_.handle; }
+    std::size_t memory_bytes() const { return model_.memory.size(); }
 
 private:
     using Step = int (*)(amb_surfel_model *, const amb_cloud *, const double *, amb_surfel_merge_stats *);
@@ -68,20 +67,12 @@ private:
         int status;
         {
             ::py::gil_scoped_release release;
-            status = step(model_, cloud.handle(), t.data(), &stats);
+            status = step(model_.handle, cloud.handle(), t.data(), &stats);
         }
-        check(status, amb_surfel_model_last_error(model_));
+        check(status, amb_surfel_model_last_error(model_.handle));
         return stats_out(stats);
     }
-    static std::size_t checked_bytes(const amb_surfel_model_config &config) {
-        char why[AMB_ERROR_TEXT_BYTES];
-        check(amb_surfel_model_check_config(&config, why, sizeof why), why);
-        return amb_surfel_model_bytes_required(&config);
-    }
-
-    amb_surfel_model_config config_;
-    AlignedMemory memory_;
-    amb_surfel_model *model_ = nullptr;
+    OwnedComponent<amb_surfel_model, amb_surfel_model_config> model_;
 };
 
 }  // namespace
