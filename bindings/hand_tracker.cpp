@@ -147,6 +147,13 @@ template <class T>
 
 PyHandTracker &me(::py::object self) { return self.cast<PyHandTracker &>(); }
 
+DoubleArray eigen_transform_out(const Eigen::Matrix4d &T) {
+    double m[16];
+    Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> row_major(m);
+    row_major = T;
+    return transform_out(m);
+}
+
 }  // namespace
 
 void bind_hand_tracker(::py::module_ &m) {
@@ -166,17 +173,15 @@ void bind_hand_tracker(::py::module_ &m) {
              ::py::arg("time_s") = 0.0, "aligns the model with the frame; False when the hand is lost")
         .def("merge_if_turned", &PyHandTracker::merge_if_turned, "merges once the model turned by phi_model")
         .def("merge", &PyHandTracker::merge, "merges the last aligned frame now")
-        .def_property("T_cam_model",
-                      [](PyHandTracker &t) {
-                          double m[16];
-                          Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> row_major(m);
-                          row_major = t.tracker().T_cam_model();
-                          return transform_out(m);
-                      },
+        .def_property("T_cam_model", [](PyHandTracker &t) { return eigen_transform_out(t.tracker().T_cam_model()); },
                       [](PyHandTracker &t, const DoubleArray &T) {
                           const auto m = transform_in(T, "T_cam_model");
                           t.tracker().set_pose(Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(m.data()));
                       })
+        .def_property_readonly("T_cam_hand", [](PyHandTracker &t) {
+            return eigen_transform_out(t.tracker().T_cam_model() * t.tracker().T_model_hand());
+        }, "the hand frame (the first view's centroid, its camera's axes) in the camera: what the behaviours see")
+        .def_property_readonly("T_model_hand", [](PyHandTracker &t) { return eigen_transform_out(t.tracker().T_model_hand()); })
         .def_property_readonly("options", [](const PyHandTracker &t) { return config_out(t.config()); })
         .def_property_readonly("merges", [](PyHandTracker &t) { return t.tracker().merges(); })
         .def_property_readonly("last_alignment", [](PyHandTracker &t) {

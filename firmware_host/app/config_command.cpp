@@ -18,14 +18,18 @@ void print_summary(const RobotConfig &config) {
                 config.hand_body.c_str(), config.camera_body.c_str());
     std::printf("camera %dx%d at %g Hz, fx %g fy %g cx %g cy %g, depth %g..%g m\n", cam.width, cam.height,
                 cam.rate_hz, cam.fx, cam.fy, cam.cx, cam.cy, cam.depth_min_m, cam.depth_max_m);
-    std::printf("%-3s %-20s %-6s %4s %17s %17s %9s %11s %10s\n", "#", "joint", "group", "node", "limits [rad]",
-                "exploratory [rad]", "max rad/s", "max rad/s^2", "ticks/rad");
+    std::printf("wrist joint %zu (%s) turns the hand for its model\n", config.wrist_joint,
+                config.joints[config.wrist_joint].name.c_str());
+    // Each joint's values are in its own unit: rad for a revolute joint, m for a prismatic one.
+    std::printf("%-3s %-20s %-6s %-9s %-4s %4s %17s %17s %10s %12s %11s\n", "#", "joint", "group", "type", "unit",
+                "node", "limits", "exploratory", "max unit/s", "max unit/s^2", "ticks/unit");
     for (std::size_t i = 0; i < config.joints.size(); ++i) {
         const JointConfig &j = config.joints[i];
         const JointRange explore = j.exploratory_limits();
-        std::printf("%-3zu %-20s %-6s %4d %8.3f %8.3f %8.3f %8.3f %9.3f %11.3f %10.1f\n", i, j.name.c_str(),
-                    j.group.c_str(), j.can_node_id, j.limits.lower_rad, j.limits.upper_rad, explore.lower_rad,
-                    explore.upper_rad, j.max_speed_rad_s, j.max_accel_rad_s2, JointUnits(j).ticks_per_rad());
+        std::printf("%-3zu %-20s %-6s %-9s %-4s %4d %8.3f %8.3f %8.3f %8.3f %10.3f %12.3f %11.1f\n", i, j.name.c_str(),
+                    j.group.c_str(), joint_type_name(j.type), j.unit(), j.can_node_id, j.limits.lower_rad,
+                    j.limits.upper_rad, explore.lower_rad, explore.upper_rad, j.max_speed_rad_s, j.max_accel_rad_s2,
+                    JointUnits(j).ticks_per_rad());
     }
 }
 

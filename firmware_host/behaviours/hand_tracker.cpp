@@ -14,6 +14,15 @@ Status libcore_failure(const char *what, int status, const char *why) {
     return Status::error(Status::Code::fault, std::string(what) + ": " + amb_status_name(status) + ": " + why);
 }
 
+// The mean of the cloud's points (the camera's origin for an empty cloud, which start() refuses anyway).
+Eigen::Vector3d centroid(const amb_cloud *cloud) {
+    const int32_t n = amb_cloud_size(cloud);
+    const float *xyz = amb_cloud_points(cloud);
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (int32_t i = 0; i < n; ++i) sum += Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    return n > 0 ? Eigen::Vector3d(sum / n) : sum;
+}
+
 }  // namespace
 
 HandTrackerConfig hand_tracker_defaults(const amb_intrinsics &camera, double min_depth_m, double max_depth_m) {
@@ -84,6 +93,8 @@ Status HandTracker::start(const Frame &frame, const amb_pixel_rect &hand_rect) {
     T_model_box_ = amb::transform_from_row_major(box_.T_cam_box);  // the model frame is this frame's camera frame
     T_cam_model_ = at_last_merge_ = Eigen::Matrix4d::Identity();
     if (Status s = cloud_of(frame, &box_); !s) return s;
+    T_model_hand_ = Eigen::Matrix4d::Identity();
+    T_model_hand_.block<3, 1>(0, 3) = centroid(cloud_.handle);
     double identity[16];
     amb::transform_to_row_major(T_cam_model_, identity);
     status = amb_surfel_model_start(model_.handle, cloud_.handle, identity, nullptr);
@@ -109,7 +120,7 @@ Status HandTracker::track(const Frame &frame, HandObservation &observation) {
     observation.time_s = frame.time_s;
     observation.visible = status != AMB_E_LOST;
     if (observation.visible) T_cam_model_ = amb::transform_from_row_major(result.T_cam_model);
-    amb::transform_to_row_major(T_cam_model_, observation.T_cam_hand.data());
+    amb::transform_to_row_major(T_cam_model_ * T_model_hand_, observation.T_cam_hand.data());
     return Status::ok();
 }
 

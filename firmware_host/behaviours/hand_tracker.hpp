@@ -6,6 +6,9 @@
 // frame of that first frame. track() filters each frame with the box moved by the tracked pose and aligns
 // the model with it; merge_if_turned() merges the aligned cloud once the model has turned by phi_model
 // since the last merge (Sec. 4.2.3.2). After make(), nothing allocates.
+// The hand frame the behaviours see (HandObservation::T_cam_hand) is fixed in the model: at the centroid
+// of the first view, with that frame's camera axes. Placed on the hand, not at the camera, it keeps a
+// pose's position error from growing with the rotation error times the camera's distance.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,6 +50,7 @@ public:
     const amb_cloud_box &box() const { return box_; }
     const amb_icp_result &last_alignment() const { return last_alignment_; }
     const Eigen::Matrix4d &T_cam_model() const { return T_cam_model_; }
+    const Eigen::Matrix4d &T_model_hand() const { return T_model_hand_; }
     // The pose the next track() starts from (a prediction, or a known pose).
     void set_pose(const Eigen::Matrix4d &T_cam_model) { T_cam_model_ = T_cam_model; }
     int merges() const { return merges_; }
@@ -62,6 +66,7 @@ private:
     amb_cloud_box box_{};
     Eigen::Matrix4d T_model_box_ = Eigen::Matrix4d::Identity();
     Eigen::Matrix4d T_cam_model_ = Eigen::Matrix4d::Identity();
+    Eigen::Matrix4d T_model_hand_ = Eigen::Matrix4d::Identity();
     Eigen::Matrix4d at_last_merge_ = Eigen::Matrix4d::Identity();
     amb_icp_result last_alignment_{};
     int merges_ = 0;

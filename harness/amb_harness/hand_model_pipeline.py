@@ -5,15 +5,15 @@ record_wrist_turn() drives a SimWorld through the turn of Sec. 4.2.3 (from the c
 degrees, to -90 degrees and back: 180 degrees of the wrist seen, a frame about every degree) and keeps the
 frames with their truth, so that one recording can be replayed through trackers with different options;
 build_from_recording() replays it as firmware_host's BuildHandModel does (track every frame, merge every
-phi_model). record_arm_motion() records a short move of the shoulder and elbow after the turn, track_frames()
-tracks such frames and tracking_errors() measures tracked poses against the truth. The tracker's options are amb_core.hand_tracker_defaults() unless overridden; THESIS_METHOD
-switches off every addition beyond the thesis.
+phi_model). record_arm_motion() records a short move of the shoulder and elbow after the turn,
+track_frames() tracks such frames and tracking_errors() measures tracked poses against the truth. The
+tracker's options are amb_core.hand_tracker_defaults() unless overridden; THESIS_METHOD switches off every
+addition beyond the thesis.
 """
 from dataclasses import dataclass
 
 import numpy as np
 
-WRIST_JOINT = "wrist_pronation"
 ARM_JOINTS = ("shoulder_flexion", "elbow_flexion")
 ARM_MOVE_RAD = 0.06
 ARM_SPEED_RAD_S = 0.15
@@ -62,27 +62,27 @@ def record_wrist_turn(world, description, speed_deg_s=30.0, keep_noise_free=Fals
     """Frames at the camera rate while the wrist turns 0 -> +90 -> -90 -> 0 degrees; returns the first
     frame's hand rectangle (from the truth's mask, standing in for the wave detector's box) and the frames."""
     dt = 1.0 / description.camera.rate_hz
-    wrist = description.joint_names.index(WRIST_JOINT)
+    wrist = description.joint_names.index(description.wrist_joint)
     start = world.measured_positions()
     speeds = np.array([joint.max_speed_rad_s for joint in description.joints])
     speeds[wrist] = np.radians(speed_deg_s)
-
-    def grab():
-        frame, truth = world.capture(), world.frame_truth()
-        return RecordedFrame(frame.depth_mm, frame.rgb, frame.time, truth.T_cam_hand,
-                             truth.depth_noise_free_m if keep_noise_free else None), truth
-
-    first, truth = grab()
+    first, truth = grab_frame(world, keep_noise_free)
     frames = [first]
-    rect = hand_rect(truth.hand_mask)
     for degrees in (90.0, -90.0, 0.0):
         target = start.copy()
         target[wrist] = start[wrist] + np.radians(degrees)
         world.command(target, speeds)
         while not world.is_settled():
             world.advance(dt)
-            frames.append(grab()[0])
-    return rect, frames
+            frames.append(grab_frame(world, keep_noise_free)[0])
+    return hand_rect(truth.hand_mask), frames
+
+
+def grab_frame(world, keep_noise_free=False):
+    """The world's next frame as a RecordedFrame, with the truth of it."""
+    frame, truth = world.capture(), world.frame_truth()
+    return RecordedFrame(frame.depth_mm, frame.rgb, frame.time, truth.T_cam_hand,
+                         truth.depth_noise_free_m if keep_noise_free else None), truth
 
 
 def build_from_recording(camera, rect, frames, **options):
@@ -109,8 +109,7 @@ def record_arm_motion(world, description):
     frames = []
     while not world.is_settled():
         world.advance(dt)
-        frame, truth = world.capture(), world.frame_truth()
-        frames.append(RecordedFrame(frame.depth_mm, frame.rgb, frame.time, truth.T_cam_hand, None))
+        frames.append(grab_frame(world)[0])
     return frames
 
 

@@ -1,5 +1,6 @@
-"""The robot description: a small TOML (camera, hand and camera bodies, joints in kinematic order with
-their limits, encoders and CAN nodes) beside an MJCF model of the bodies, joints and geoms.
+"""The robot description: a small TOML (camera, hand and camera bodies, the wrist joint that turns the hand
+while its model is built, joints in kinematic order with their limits, encoders and CAN nodes) beside an
+MJCF model of the bodies, joints and geoms.
 
 The angles are the robot's own: zero is where the incremental encoder reads zero after homing. Every
 key is checked; a missing, mistyped or out-of-range value raises RobotDescriptionError naming the file
@@ -88,6 +89,7 @@ class RobotDescription:
     model_path: Path            # the MJCF
     hand_body: str
     camera_body: str
+    wrist_joint: str            # the joint that turns the hand in front of the camera for its model
     camera: CameraSpec
     joints: tuple               # JointSpec, in kinematic order
     start_positions_rad: tuple  # true joint positions of the MJCF keyframe "start", in joint order
@@ -135,10 +137,17 @@ def load_robot_description(path=None):
     _check_unique(joints, "can_node_id", where)
     hand_body = _string(robot, "hand_body", where.key("robot.hand_body"))
     camera_body = _string(robot, "camera_body", where.key("robot.camera_body"))
+    wrist_joint = _string(robot, "wrist_joint", where.key("robot.wrist_joint"))
+    wrist = next((joint for joint in joints if joint.name == wrist_joint), None)
+    if wrist is None:
+        raise RobotDescriptionError(f"{where.key('robot.wrist_joint')}: '{wrist_joint}' is not a joint of the file")
+    if wrist.type == PRISMATIC:
+        raise RobotDescriptionError(f"{where.key('robot.wrist_joint')}: '{wrist_joint}' is prismatic: the wrist "
+                                    "joint turns the hand")
     start = _check_model(model_path, joints, hand_body, camera_body, where)
     return RobotDescription(
         name=_string(robot, "name", where.key("robot.name")), path=path, model_path=model_path,
-        hand_body=hand_body, camera_body=camera_body, camera=camera, joints=joints,
+        hand_body=hand_body, camera_body=camera_body, wrist_joint=wrist_joint, camera=camera, joints=joints,
         start_positions_rad=start)
 
 

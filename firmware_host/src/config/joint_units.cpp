@@ -1,4 +1,5 @@
-// joint_units.cpp: ticks and motor rpm from radians, through the encoder resolution and the gear ratio.
+// joint_units.cpp: ticks and motor rpm from joint units, through the encoder resolution, the gear ratio and,
+// for a prismatic joint, the lead screw.
 #include "amb/host/joint_units.hpp"
 
 #include <cmath>
@@ -8,11 +9,17 @@ namespace amb::host {
 
 namespace {
 constexpr double two_pi = 6.283185307179586;
+
+// The joint's motion, in its unit, while the gear's output turns once: a revolution, or one lead of the screw.
+double motion_per_output_revolution(const JointConfig &joint) {
+    return joint.type == JointType::prismatic ? joint.lead_m : two_pi;
 }
+}  // namespace
 
 JointUnits::JointUnits(const JointConfig &joint)
-    : ticks_per_rad_(static_cast<double>(joint.encoder_counts_per_rev) * joint.gear_ratio / two_pi),
-      rpm_per_rad_s_(60.0 * joint.gear_ratio / two_pi) {}
+    : ticks_per_rad_(static_cast<double>(joint.encoder_counts_per_rev) * joint.gear_ratio /
+                     motion_per_output_revolution(joint)),
+      rpm_per_rad_s_(60.0 * joint.gear_ratio / motion_per_output_revolution(joint)) {}
 
 std::int32_t JointUnits::ticks_from_rad(double angle_rad) const {
     const double ticks = std::round(angle_rad * ticks_per_rad_);

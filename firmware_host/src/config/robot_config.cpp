@@ -1,6 +1,7 @@
 // robot_config.cpp: reads a robot description with toml++ and checks every key the firmware uses.
 #include "amb/host/robot_config.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -14,6 +15,10 @@
 #include "amb/host/joint_units.hpp"
 
 namespace amb::host {
+
+const char *joint_type_name(JointType type) { return type == JointType::prismatic ? "prismatic" : "revolute"; }
+
+const char *JointConfig::unit() const { return type == JointType::prismatic ? "m" : "rad"; }
 
 JointRange JointConfig::exploratory_limits() const {
     // Sec. 5.1.1: the exploratory joint space [min(theta_low + alpha, 0), max(theta_high - alpha, 0)].
@@ -119,13 +124,24 @@ bool positive(double v) { return v > 0.0; }
 bool non_negative(double v) { return v >= 0.0; }
 bool at_most_zero(double v) { return v <= 0.0; }
 
-void read_robot(KeyReader &r, const toml::table &root, RobotConfig &config) {
+// The [robot] table; wrist_name gets the wrist joint's name, found among the joints once they are read.
+void read_robot(KeyReader &r, const toml::table &root, RobotConfig &config, std::string &wrist_name) {
     const toml::table *robot = r.table(root, "robot");
     if (!robot) return;
     r.string(*robot, "robot", "name", config.name);
     r.string(*robot, "robot", "model", config.model);
     r.string(*robot, "robot", "hand_body", config.hand_body);
     r.string(*robot, "robot", "camera_body", config.camera_body);
+    r.string(*robot, "robot", "wrist_joint", wrist_name);
+}
+
+void find_wrist_joint(KeyReader &r, const std::string &wrist_name, RobotConfig &config) {
+    if (r.failed()) return;
+    const int index = config.joint_index(wrist_name);
+    if (index < 0) return r.fail("robot.wrist_joint", "'" + wrist_name + "' is not a joint of the file");
+    if (config.joints[index].type != JointType::revolute)
+        return r.fail("robot.wrist_joint", "'" + wrist_name + "' is prismatic: the wrist joint turns the hand");
+    config.wrist_joint = static_cast<std::size_t>(index);
 }
 
 void read_camera(KeyReader &r, const toml::table &root, CameraConfig &camera) {
@@ -149,22 +165,68 @@ void read_camera(KeyReader &r, const toml::table &root, CameraConfig &camera) {
     r.number(*t, "camera", "projector_baseline_m", camera.projector_baseline_m, positive, "> 0");
 }
 
+// The file's keys of a joint's limits, speed, acceleration and homing uncertainty in its type's unit.
+struct UnitKeys {
+    const char *lower, *upper, *max_speed, *max_accel, *homing_uncertainty;
+    const char *unit_name;
+    std::array<const char *, 5> all() const { return {lower, upper, max_speed, max_accel, homing_uncertainty}; }
+};
+
+const UnitKeys &unit_keys(JointType type) {
+    static const UnitKeys revolute{"lower_rad", "upper_rad", "max_speed_rad_s", "max_accel_rad_s2",
+                                   "homing_uncertainty_rad", "radians"};
+    static const UnitKeys prismatic{"lower_m", "upper_m", "max_speed_m_s", "max_accel_m_s2", "homing_uncertainty_m",
+                                    "metres"};
+    return type == JointType::prismatic ? prismatic : revolute;
+}
+
+// The optional type key: revolute when absent.
+JointType read_joint_type(KeyReader &r, const toml::table &t, const std::string &where) {
+    if (!t.contains("type")) return JointType::revolute;
+    std::string text;
+    r.string(t, where, "type", text);
+    if (text == joint_type_name(JointType::prismatic)) return JointType::prismatic;
+    if (!r.failed() && text != joint_type_name(JointType::revolute))
+        r.fail(where + ".type", "must be \"revolute\" or \"prismatic\", got \"" + text + "\"");
+    return JointType::revolute;
+}
+
+// A key in the other type's unit (lower_rad on a prismatic joint, say) is an error naming it.
+void refuse_other_units(KeyReader &r, const toml::table &t, const std::string &where, JointType type) {
+    const UnitKeys &own = unit_keys(type);
+    const UnitKeys &other = unit_keys(type == JointType::prismatic ? JointType::revolute : JointType::prismatic);
+    const auto own_keys = own.all(), other_keys = other.all();
+    for (std::size_t k = 0; k < other_keys.size(); ++k)
+        if (t.contains(other_keys[k]))
+            return r.fail(where + "." + other_keys[k], std::string("a ") + joint_type_name(type) +
+                                                           " joint's values are in " + own.unit_name + ": use " +
+                                                           own_keys[k]);
+}
+
 void read_joint(KeyReader &r, const toml::table &t, std::size_t index, JointConfig &joint) {
     std::string where = "joint[" + std::to_string(index) + "]";
     r.string(t, where, "name", joint.name);
     if (r.failed()) return;
     where += " (" + joint.name + ")";
     r.string(t, where, "group", joint.group);
-    r.number(t, where, "lower_rad", joint.limits.lower_rad, at_most_zero, "<= 0 (the zero pose lies in the range)");
-    r.number(t, where, "upper_rad", joint.limits.upper_rad, non_negative, ">= 0 (the zero pose lies in the range)");
+    joint.type = read_joint_type(r, t, where);
+    refuse_other_units(r, t, where, joint.type);
+    const UnitKeys &keys = unit_keys(joint.type);
+    r.number(t, where, keys.lower, joint.limits.lower_rad, at_most_zero, "<= 0 (the zero pose lies in the range)");
+    r.number(t, where, keys.upper, joint.limits.upper_rad, non_negative, ">= 0 (the zero pose lies in the range)");
     const double lower = joint.limits.lower_rad;
     if (!r.failed() && !(joint.limits.upper_rad > lower))
-        r.fail(where + ".upper_rad", "must be > lower_rad, got " + number_text(joint.limits.upper_rad));
-    r.number(t, where, "max_speed_rad_s", joint.max_speed_rad_s, positive, "> 0");
-    r.number(t, where, "max_accel_rad_s2", joint.max_accel_rad_s2, positive, "> 0");
-    r.number(t, where, "homing_uncertainty_rad", joint.homing_uncertainty_rad, non_negative, ">= 0");
+        r.fail(where + "." + keys.upper,
+               std::string("must be > ") + keys.lower + ", got " + number_text(joint.limits.upper_rad));
+    r.number(t, where, keys.max_speed, joint.max_speed_rad_s, positive, "> 0");
+    r.number(t, where, keys.max_accel, joint.max_accel_rad_s2, positive, "> 0");
+    r.number(t, where, keys.homing_uncertainty, joint.homing_uncertainty_rad, non_negative, ">= 0");
     r.integer(t, where, "encoder_counts_per_rev", joint.encoder_counts_per_rev, 1, 1 << 24);
     r.number(t, where, "gear_ratio", joint.gear_ratio, positive, "> 0");
+    if (joint.type == JointType::prismatic)
+        r.number(t, where, "lead_m", joint.lead_m, positive, "> 0");
+    else if (t.contains("lead_m"))
+        r.fail(where + ".lead_m", "only a prismatic joint has a lead screw");
     std::int64_t node_id = 0;
     r.integer(t, where, "can_node_id", node_id, 1, 127);
     joint.can_node_id = static_cast<int>(node_id);
@@ -220,9 +282,11 @@ Status parse_robot_config(std::string_view text, const std::string &file, RobotC
         r.fail("schema", "must be " + std::to_string(robot_config_schema) +
                              " (the version this program reads), got " + std::to_string(schema));
     config.schema = static_cast<int>(schema);
-    read_robot(r, root, config);
+    std::string wrist_name;
+    read_robot(r, root, config, wrist_name);
     read_camera(r, root, config.camera);
     read_joints(r, root, config.joints);
+    find_wrist_joint(r, wrist_name, config);
     return status;
 }
 

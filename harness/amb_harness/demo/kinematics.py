@@ -1,6 +1,7 @@
 """Layer: the arm's kinematic model identified on the simulated BERT (Sec. 4.2.4): every joint swept while
-the hand is tracked, the axes found against the simulator's true ones, the model's predictions tested over
-a grid of targets reached by IK (Sec. 4.3.4), and the model drawn in camera space (Fig. 4.10)."""
+the hand is tracked (poses from the simulator's truth with Kinect-like noise, kinematics/hand_poses.py), the
+axes found against the simulator's true ones, the model's predictions tested over a grid of targets reached
+by IK (Sec. 4.3.4), and the model drawn in camera space (Fig. 4.10)."""
 import time
 
 from amb_harness.demo import Figure
@@ -23,6 +24,7 @@ def run(context):
     prismatic = [j["name"] for j in identification.model.joints if j["type"] == "prismatic"]
     reached = f"{identification.grid['reached']} of {identification.grid['targets']}"
     return [
+        Figure(TITLE, "hand poses from", "the simulator's truth + Kinect-like noise (Table 4.1)"),
         Figure(TITLE, "joints identified", len(identification.identified)),
         Figure(TITLE, "prismatic joints found", ", ".join(prismatic) or "none"),
         Figure(TITLE, "axis direction error (max)", round(axes["axis_dir_err_deg_max"], 3), "deg"),

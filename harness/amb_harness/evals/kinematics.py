@@ -1,8 +1,9 @@
 """amb eval kinematics: identify the arm's kinematics on the simulated robot (Sec. 4.2.4) and test the model.
 
 IdentifyKinematics (the onboard behaviour) sweeps every joint of the simulated robot while the hand is
-tracked, fits each axis and writes the zero-reference model, its DH table and a URDF into
-build/results/kinematics/, with the model drawn over the camera's image (model_axes.png, Fig. 4.10) and the
+tracked (--hand-poses tracker, the default: the project's HandTracker; --hand-poses truth: the simulator's
+pose with Kinect-like noise; see kinematics/hand_poses.py), fits each axis and writes the zero-reference
+model, its DH table and a URDF into build/results/kinematics/, with the model drawn over the camera's image (model_axes.png, Fig. 4.10) and the
 grid's error histograms (grid_errors.png, Fig. 4.14). Against the simulator's truth:
   axis_dir_err_deg_*   angle between each identified axis and the true one at the reference pose
   axis_pos_err_mm_*    distance of the identified axis point (the one nearest the hand) from the true axis,
@@ -32,14 +33,15 @@ def measure(options):
     description = load_robot_description(options.robot)
     out = RESULTS / "kinematics"
     try:
-        run = identify_and_test(description, options.seed, SIM_SETTINGS, out)
-    except IdentificationFailed as error:
-        raise SystemExit(f"amb eval kinematics: {error}") from None
+        run = identify_and_test(description, options.seed, SIM_SETTINGS, out, hand_poses_from=options.hand_poses)
+    except (IdentificationFailed, hand_poses.HandModelFailed) as error:
+        raise SystemExit(f"amb eval kinematics (hand poses from the {options.hand_poses}): {error}") from None
     figures.draw_model(run.reference_rgb, run.model, description.camera, out / "model_axes.png")
     (out / "grid_errors.json").write_text(json.dumps(run.grid) + "\n")
     figures.draw_histograms(run.grid["translation_m"], run.grid["rotation_rad"], out / "grid_errors.png")
     metrics = {
-        "tracker": hand_poses.DESCRIPTION,
+        "hand_poses": options.hand_poses,
+        "tracker": hand_poses.SOURCES[options.hand_poses].DESCRIPTION,
         "joints_identified": len(run.identified),
         "sweeps_redone": int(sum(j["attempts"] - 1 for j in run.identified)),
         "prismatic_joints": [j["name"] for j in run.model.joints if j["type"] == "prismatic"],

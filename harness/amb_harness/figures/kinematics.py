@@ -1,7 +1,9 @@
 """Fig. 4.10 and 4.14 of Sec. 4.2.4 and 4.3.4, redrawn from a kinematic identification of the simulated BERT.
 
 IdentifyKinematics sweeps every joint with the quick sweeps of kinematics/sim_run.py (the eval's, faster)
-while the hand is tracked; the model it finds is drawn with its axes in camera space over the camera's image
+while the hand is tracked; the hand's poses are the simulator's with Kinect-like noise (hand_poses "truth"),
+as the project's tracker does not yet follow BERT's hand through the wrist's flexion (see
+kinematics/hand_poses.py; amb eval kinematics measures it). The model it finds is drawn with its axes in camera space over the camera's image
 (Fig. 4.10), and the errors of its predictions over a 3x3x3 grid of targets reached by IK are histogrammed
 per axis (Fig. 4.14). The drawing is kinematics/figures.py's, which amb eval kinematics uses too.
 """
@@ -30,4 +32,5 @@ def record(grid_steps=3):
     description, the KinematicsRun)."""
     description = load_robot_description()
     with tempfile.TemporaryDirectory() as model_dir:
-        return description, identify_and_test(description, SEED, QUICK_SETTINGS, Path(model_dir), grid_steps)
+        return description, identify_and_test(description, SEED, QUICK_SETTINGS, Path(model_dir), grid_steps,
+                                                  hand_poses_from="truth")

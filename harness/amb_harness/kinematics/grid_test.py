@@ -42,8 +42,9 @@ def rotation_vector(R):
     return angle / (2 * np.sin(angle)) * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
 
 
-def run_grid(world, model, spacing_m=0.08, steps=3, margin_rad=0.1, seed=0):
-    """Moves the arm through the grid (the neck held still); returns the per-target errors."""
+def run_grid(world, model, T_hand_tracked, spacing_m=0.08, steps=3, margin_rad=0.1, seed=0):
+    """Moves the arm through the grid (the neck held still); returns the per-target errors. T_hand_tracked:
+    the model's hand frame (the tracker's) in the simulated hand body's frame, to read the truth in it."""
     chain = model.chain()
     lower, upper = model.limits_in_robot_order()
     lower, upper = lower + margin_rad, upper - margin_rad
@@ -62,7 +63,7 @@ def run_grid(world, model, spacing_m=0.08, steps=3, margin_rad=0.1, seed=0):
         world.advance(FRAME_S)
         settle(world)
         predicted = chain.forward(world.measured_positions())
-        truth = world.frame_truth().T_cam_hand
+        truth = world.frame_truth().T_cam_hand @ T_hand_tracked
         results["translation_m"].append((predicted[:3, 3] - truth[:3, 3]).tolist())
         results["rotation_rad"].append(rotation_vector(predicted[:3, :3].T @ truth[:3, :3]).tolist())
     world.command(start)

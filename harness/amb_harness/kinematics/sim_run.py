@@ -1,6 +1,7 @@
 """One kinematic identification of the simulated robot and its test, as amb eval kinematics, the report's
-figures and the demo run it: IdentifyKinematics sweeps every joint while the hand is tracked (Sec. 4.2.4),
-the model's files are written, and the model is tested on a 3D grid of targets reached by IK (Fig. 4.12)."""
+figures and the demo run it: the hand model is built (Sec. 4.2.3), IdentifyKinematics sweeps every joint
+while the hand is tracked (Sec. 4.2.4), the model's files are written, and the model is tested on a 3D grid
+of targets reached by IK (Fig. 4.12)."""
 from dataclasses import dataclass
 
 import numpy as np
@@ -33,23 +34,25 @@ class KinematicsRun:
     paths: dict              # the model's files: json, dh, urdf
 
 
-def identify_and_test(description, seed, settings, out_dir, grid_steps=3):
-    """Identifies the robot of description in a world of seed, writes model.json, dh.csv and model.urdf
-    into out_dir and tests the model on a grid_steps^3 grid."""
+def identify_and_test(description, seed, settings, out_dir, grid_steps=3, hand_poses_from="tracker"):
+    """Identifies the robot of description in a world of seed with the hand's poses from the named source
+    (kinematics/hand_poses.py: "tracker" or "truth"), writes model.json, dh.csv and model.urdf into out_dir
+    and tests the model on a grid_steps^3 grid."""
     from amb_harness.sim import SimWorld
 
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = {"json": out_dir / "model.json", "dh": out_dir / "dh.csv", "urdf": out_dir / "model.urdf"}
     with SimWorld(description, seed=seed) as world:
+        # The tracker's model is built first: the wrist turns and comes back to the initial pose.
+        hand = hand_poses.SOURCES[hand_poses_from](world, seed)
         initial_true = world.true_positions()
         reference_rgb = world.capture().rgb
-        hand = hand_poses.NoisyTruthHand(world, seed=seed)
         behaviour, sim_time_s = identify(world, hand, settings, MAX_SIM_TIME_S)
         if behaviour.progress != "done":
             raise IdentificationFailed(behaviour.error)
         behaviour.write_model(str(paths["json"]), str(paths["dh"]), str(paths["urdf"]))
         model = load_model(paths["json"])
         true_axes = true_axes_in_camera(world, initial_true)
-        grid = run_grid(world, model, steps=grid_steps, seed=seed)
+        grid = run_grid(world, model, hand.T_hand_tracked, steps=grid_steps, seed=seed)
     return KinematicsRun(model=model, identified=behaviour.joints, true_axes=true_axes, reference_rgb=reference_rgb,
                          grid=grid, sim_time_s=sim_time_s, paths=paths)

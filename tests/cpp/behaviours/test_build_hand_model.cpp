@@ -150,13 +150,17 @@ TEST(TrackHand, ReportsThePoseFrameByFrameAndLostWhenTheHandLeaves) {
     ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), turn_config(), report));
     const double targets[2] = {0.0, 20 * M_PI / 180}, speeds[2] = {0.5, 0.5};
     ASSERT_TRUE(robot.command_positions(targets, speeds));
+    // The hand frame the behaviours see: on the hand (the first view's centroid), the first camera's axes.
+    const Eigen::Isometry3d T_model_hand(t->T_model_hand());
+    EXPECT_TRUE(T_model_hand.linear().isIdentity(0));
+    EXPECT_LT(amb::test::hand_like_object().distance_to_surface(T_cam_hand(0).inverse() * T_model_hand.translation()), 0.03);
     amb::host::TrackHand track(camera, *t);
     amb::host::HandObservation seen;
     for (int frame = 0; frame < 30; ++frame) {
         ASSERT_TRUE(track.next(seen));
         ASSERT_TRUE(seen.visible) << "frame " << frame;
         const Eigen::Isometry3d got(pose_of(seen.T_cam_hand));
-        const Eigen::Isometry3d truth = T_cam_hand(world.wrist) * T_cam_hand(0).inverse();
+        const Eigen::Isometry3d truth = T_cam_hand(world.wrist) * T_cam_hand(0).inverse() * T_model_hand;
         EXPECT_LT(1000 * (got.translation() - truth.translation()).norm(), 2.0) << "frame " << frame;
         EXPECT_DOUBLE_EQ(seen.time_s, world.time);
     }

@@ -1,4 +1,5 @@
-// Ticks and motor rpm from radians: exact on known values, round trips within half a tick.
+// Ticks and motor rpm from radians (metres for a prismatic joint): exact on known values, round trips within
+// half a tick.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,6 +44,20 @@ TEST(JointUnits, MotorRpmFromJointSpeed) {
     EXPECT_EQ(units.motor_rpm_from_rad_s(0.0), 0u);
     EXPECT_EQ(units.motor_rpm_from_rad_s(1e-6), 1u);  // a positive speed never becomes "stop"
     EXPECT_DOUBLE_EQ(units.rad_s_from_motor_rpm(9600), 2.0 * M_PI);
+}
+
+TEST(JointUnits, APrismaticJointTurnsOneLeadPerOutputRevolution) {
+    amb::host::JointConfig rail = joint(2000, 10.0);
+    rail.type = amb::host::JointType::prismatic;
+    rail.lead_m = 0.005;
+    const amb::host::JointUnits units(rail);
+    // 5 mm = one output revolution = 10 motor revolutions = 20000 ticks.
+    EXPECT_EQ(units.ticks_from_rad(0.005), 20000);
+    EXPECT_EQ(units.ticks_from_rad(-0.001), -4000);
+    EXPECT_DOUBLE_EQ(units.rad_from_ticks(4000), 0.001);
+    // 5 mm/s = 1 output rev/s = 10 motor rev/s = 600 rpm.
+    EXPECT_EQ(units.motor_rpm_from_rad_s(0.005), 600u);
+    EXPECT_DOUBLE_EQ(units.rad_s_from_motor_rpm(600), 0.005);
 }
 
 }  // namespace

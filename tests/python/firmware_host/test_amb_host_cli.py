@@ -35,8 +35,37 @@ def test_config_check_summarises_the_bert_description(amb_host, repo_root):
     assert [row[1] for row in rows][:3] == ["neck_pan", "neck_tilt", "shoulder_flexion"]
     assert len(rows) == 9
     elbow = rows[5]
+    assert elbow[3:5] == ["revolute", "rad"]
     # limits 0..2.3, exploratory [min(0 + 0.08, 0), max(2.3 - 0.08, 0)] (Sec. 5.1.1)
-    assert [float(v) for v in elbow[4:8]] == [0.0, 2.3, 0.0, 2.22]
+    assert [float(v) for v in elbow[6:10]] == [0.0, 2.3, 0.0, 2.22]
+
+
+@pytest.mark.parametrize("robot", ["bert", "bert_rail", "ur5"])
+def test_config_check_agrees_with_the_harness_reader(amb_host, repo_root, robot):
+    """Both readers of the same file: types, units, limits and encoder resolution joint by joint."""
+    pytest.importorskip("mujoco")
+    from amb_harness.robot_description import load_robot_description
+
+    path = repo_root / "robots" / robot / f"{robot}.toml"
+    description = load_robot_description(path)
+    result = run(amb_host, "config", "check", path)
+    assert result.returncode == 0, result.stderr
+    rows = [line.split() for line in result.stdout.splitlines() if line[:1].isdigit()]
+    assert [row[1] for row in rows] == description.joint_names
+    for row, joint in zip(rows, description.joints):
+        assert row[3:5] == [joint.type, joint.unit], joint.name
+        assert [float(v) for v in row[6:8]] == pytest.approx([joint.lower_rad, joint.upper_rad], abs=5e-4)
+        assert float(row[12]) == pytest.approx(1.0 / joint.encoder_count_rad, rel=1e-6, abs=0.05), joint.name
+
+
+def test_config_check_prints_the_rail_in_metres_and_the_wrist_joint(amb_host, repo_root):
+    result = run(amb_host, "config", "check", repo_root / "robots" / "bert_rail" / "bert_rail.toml")
+    assert result.returncode == 0, result.stderr
+    assert "wrist joint 5 (wrist_pronation)" in result.stdout
+    rail = next(line.split() for line in result.stdout.splitlines() if line.startswith("0 "))
+    assert rail[1:5] == ["shoulder_rail", "arm", "prismatic", "m"]
+    # 2000 counts x 10 motor revolutions per 5 mm lead.
+    assert float(rail[12]) == pytest.approx(2000 * 10 / 0.005)
 
 
 def test_config_check_rejects_a_bad_value_naming_file_and_key(amb_host, repo_root, tmp_path):

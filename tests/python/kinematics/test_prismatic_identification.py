@@ -1,5 +1,5 @@
 """The prismatic scenario (robots/bert_rail): IdentifyKinematics sweeps BERT's arm along its vertical rail on
-the simulated robot, with the hand poses of amb eval kinematics, and finds a prismatic joint along the
+the simulated robot, the hand tracked as in amb eval kinematics, and finds a prismatic joint along the
 simulator's true slide direction; a hinge swept the same way stays revolute."""
 import numpy as np
 import pytest
@@ -23,8 +23,9 @@ MAX_DIRECTION_ERROR_DEG = 1.0
 def identified():
     description = load_robot_description(ROBOTS / "bert_rail" / "bert_rail.toml")
     with SimWorld(description, seed=3) as world:
+        hand = hand_poses.TrackedHand(world, seed=3)
         truth = true_axes_in_camera(world, world.true_positions())
-        behaviour, _ = identify(world, hand_poses.NoisyTruthHand(world, seed=3), QUICK_SETTINGS, 120.0, SWEPT)
+        behaviour, _ = identify(world, hand, QUICK_SETTINGS, 120.0, SWEPT)
         assert behaviour.progress == "done", behaviour.error
         index = {j.name: i for i, j in enumerate(description.joints)}
         return description, {j["name"]: (j["fit"].joint, truth[index[j["name"]]]) for j in behaviour.joints}

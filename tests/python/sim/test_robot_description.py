@@ -94,6 +94,16 @@ def test_missing_hand_body_is_refused(robot_copy):
     assert refused(path) == "bert.toml: robot.hand_body: no body named 'palm' in bert.xml"
 
 
+def test_wrist_joint_must_be_a_joint_of_the_file(robot_copy):
+    path = robot_copy(r'^wrist_joint = "wrist_pronation"', 'wrist_joint = "wrist_turn"')
+    assert refused(path) == "bert.toml: robot.wrist_joint: 'wrist_turn' is not a joint of the file"
+
+
+def test_a_prismatic_wrist_joint_is_refused(robot_files):
+    path = robot_files("bert_rail")(r'^wrist_joint = "wrist_pronation"', 'wrist_joint = "shoulder_rail"')
+    assert refused(path) == "bert_rail.toml: robot.wrist_joint: 'shoulder_rail' is prismatic: the wrist joint turns the hand"
+
+
 def test_start_pose_outside_the_limits_is_refused(robot_copy):
     path = robot_copy(r'<key name="start" qpos="[^"]*"', '<key name="start" qpos="0 0 0 0 0 0 0 0 0"', "bert.xml")
     # elbow_flexion at 0 is inside [0, 2.3] but an encoder offset of -alpha would read below the limit
