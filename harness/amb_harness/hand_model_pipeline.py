@@ -17,6 +17,7 @@ import numpy as np
 ARM_JOINTS = ("shoulder_flexion", "elbow_flexion")
 ARM_MOVE_RAD = 0.06
 ARM_SPEED_RAD_S = 0.15
+LIMIT_MARGIN_RAD = 0.05
 
 # The additions beyond the thesis, off: no normal smoothing, no sub-pixel matching, the frame's normals in
 # the point-to-plane metric, no coarse phase, no removal of unconfirmed surfels.
@@ -59,18 +60,22 @@ def hand_rect(mask):
 
 
 def record_wrist_turn(world, description, speed_deg_s=30.0, keep_noise_free=False):
-    """Frames at the camera rate while the wrist turns 0 -> +90 -> -90 -> 0 degrees; returns the first
-    frame's hand rectangle (from the truth's mask, standing in for the wave detector's box) and the frames."""
+    """Frames at the camera rate while the wrist turns 0 -> +90 -> -90 -> 0 degrees (each way no closer to
+    its limits than LIMIT_MARGIN_RAD); returns the first frame's hand rectangle (from the truth's mask,
+    standing in for the wave detector's box) and the frames."""
     dt = 1.0 / description.camera.rate_hz
     wrist = description.joint_names.index(description.wrist_joint)
     start = world.measured_positions()
     speeds = np.array([joint.max_speed_rad_s for joint in description.joints])
     speeds[wrist] = np.radians(speed_deg_s)
+    spec = description.joints[wrist]
+    up = min(np.radians(90.0), spec.upper_rad - LIMIT_MARGIN_RAD - start[wrist])
+    down = max(-np.radians(90.0), spec.lower_rad + LIMIT_MARGIN_RAD - start[wrist])
     first, truth = grab_frame(world, keep_noise_free)
     frames = [first]
-    for degrees in (90.0, -90.0, 0.0):
+    for turn in (up, down, 0.0):
         target = start.copy()
-        target[wrist] = start[wrist] + np.radians(degrees)
+        target[wrist] = start[wrist] + turn
         world.command(target, speeds)
         while not world.is_settled():
             world.advance(dt)
