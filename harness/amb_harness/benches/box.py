@@ -2,10 +2,11 @@
 
 A bend of Box B's top arm is recorded in the box scene (640x480 colour frames at 15 Hz). Per frame, as a
 hinge test runs it: the onboard frame preparation (Gaussian smoothing, Sobel, Canny, hue-saturation) and
-one planar tracking step (Sec. 6.4.4.4, DIRECT-L with 300 evaluations); the full 7-dimensional step is timed
-as well. Each figure is the median of REPETITIONS runs over the frames after a warm-up, the process pinned to
-one core. Allocations per frame are counted by a C++ program that replaces malloc over the same frames
-(the tracker's, which must be 0, and OpenCV's inside the preparation, reported as they are).
+one planar tracking step (Sec. 6.4.4.4, DIRECT-L with at most 300 evaluations, ending sooner once its best
+state's rectangle is 3^-4 of the search box); the full 7-dimensional step is timed as well. Each figure is
+the median of REPETITIONS runs over the frames after a warm-up, the process pinned to one core. Allocations
+per frame are counted by a C++ program that replaces malloc over the same frames (the tracker's, which must
+be 0, and OpenCV's inside the preparation, reported as they are).
 
 DIRECT-L against NLopt (pinned below, installed into build/peers/ on first use): on the standard test
 functions each stops at Gablonsky and Kelley's accuracy (0.01% of the minimum) and the evaluations they

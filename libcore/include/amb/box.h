@@ -160,7 +160,8 @@ typedef struct amb_box_track_options {
     double max_translation_m;     /* the search box: +- this on each alpha_1..3 (> 0) */
     double max_rotation_rad;      /* +- this on each alpha_4..6 (> 0) */
     double max_hinge_change_rad;  /* +- this on each hinge angle searched (> 0) */
-    int32_t max_evaluations;      /* 1 .. the config's max_evaluations */
+    int32_t max_evaluations;      /* 1 .. the config's max_evaluations; a PLANAR step ends sooner once its best
+                                     state's DIRECT-L rectangle is 3^-4 of the search box on every side */
 } amb_box_track_options;
 
 typedef struct amb_box_track_result {

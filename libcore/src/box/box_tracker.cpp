@@ -14,6 +14,11 @@ namespace {
 
 constexpr std::int32_t kMaxTrackDimensions = 6 + AMB_BOX_MAX_HINGES;
 constexpr std::int32_t kMinTopLevelSidePx = 8;
+// A planar step (Sec. 6.4.4.4) ends once the rectangle of its best state has every side at most 3^-4 of the
+// search box: with the hinge tests' ranges 0.1 mm, 0.04 degrees and 0.17 degrees of hinge, finer than a
+// pixel. Over a recorded bend this ends a step after about 90 of its 300 evaluations with the same error
+// against the truth. Full steps (the search's refinement) spend their whole budget.
+constexpr double kPlanarMinSide = 1.0 / 81.0;
 
 amb_direct_config direct_config(const amb_box_tracker_config &c) { return {kMaxTrackDimensions, c.max_evaluations}; }
 
@@ -179,7 +184,8 @@ void BoxTracker::track_on(const BoxModel &model, const BoxImages &images, amb_bo
         }
     } objective{fitness_, model, images, state, options};
     // boxfit cannot exceed 1: a perfect fit ends the search.
-    const amb_direct_options search{options.max_evaluations, -1.0, 0.0, 0.0};
+    const double min_side = options.mode == AMB_BOX_TRACK_PLANAR ? kPlanarMinSide : 0.0;
+    const amb_direct_options search{options.max_evaluations, -1.0, min_side, 0.0};
     amb_direct_result found{};
     direct_->minimise(amb::Objective::of(objective), dimensions, lower, upper, search, x, found);
     Eigen::Matrix4d T;

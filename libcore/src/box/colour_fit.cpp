@@ -6,9 +6,28 @@
 namespace amb {
 namespace {
 
-void add_pixel(const BoxImages &images, const ColourBins &bins, std::int32_t pixel, SampleHistogram &histogram) {
-    const std::uint8_t *hs = images.hue_saturation + 2 * static_cast<std::ptrdiff_t>(pixel);
-    histogram.add(bins.bin(hs[0], hs[1]));
+// Samples are projected a batch at a time and only then looked up, so that the loads of a batch's pixels
+// (where a profile found this function waiting) overlap instead of each waiting behind its projection.
+constexpr std::int32_t kBatch = 64;
+
+// Adds to histogram the bins of every stride-th sample s in [0, count): the face point xy[2 s], xy[2 s + 1] on
+// face faces[s], where it is in the image.
+void add_samples(const FacePlane *planes, const BoxImages &images, const ColourBins &bins, const double *xy,
+                 const std::int32_t *faces, std::int32_t count, std::int32_t stride, SampleHistogram &histogram) {
+    std::int32_t pixels[kBatch];
+    ProjectedPoint p;
+    for (std::int32_t first = 0; first < count; first += kBatch * stride) {
+        std::int32_t seen = 0;
+        for (std::int32_t s = first; s < count && s < first + kBatch * stride; s += stride)
+            if (planes[faces[s]].project(images.camera, xy[2 * s], xy[2 * s + 1], p) &&
+                images.pixel_at(p.u, p.v, pixels[seen]))
+                ++seen;
+        const std::uint8_t *hue_saturation = images.hue_saturation;
+        for (std::int32_t k = 0; k < seen; ++k) {
+            const std::uint8_t *hs = hue_saturation + 2 * static_cast<std::ptrdiff_t>(pixels[k]);
+            histogram.add(bins.bin(hs[0], hs[1]));
+        }
+    }
 }
 
 }  // namespace
@@ -19,21 +38,11 @@ void sample_colours(const BoxModel &model, const Eigen::Matrix4d *face_poses, co
     exterior.clear();
     FacePlane planes[BoxModel::kMaxFaces];
     for (std::int32_t f = 0; f < model.face_count(); ++f) planes[f] = FacePlane::of(face_poses[f]);
-    ProjectedPoint p;
-    std::int32_t pixel;
-    const double *inside = model.local_interior_samples();
-    const std::int32_t *inside_faces = model.interior_sample_faces();
-    for (std::int32_t s = 0; s < model.interior_sample_count(); s += stride)
-        if (planes[inside_faces[s]].project(images.camera, inside[2 * s], inside[2 * s + 1], p) &&
-            images.pixel_at(p.u, p.v, pixel))
-            add_pixel(images, bins, pixel, interior);
+    add_samples(planes, images, bins, model.local_interior_samples(), model.interior_sample_faces(),
+                model.interior_sample_count(), stride, interior);
     // The samples outside lie along the edge points' normals, on their faces.
-    const double *outside = model.local_exterior_samples();
-    const std::int32_t *edge_faces = model.edge_point_faces();
-    for (std::int32_t i = 0; i < model.edge_point_count(); i += stride)
-        if (planes[edge_faces[i]].project(images.camera, outside[2 * i], outside[2 * i + 1], p) &&
-            images.pixel_at(p.u, p.v, pixel))
-            add_pixel(images, bins, pixel, exterior);
+    add_samples(planes, images, bins, model.local_exterior_samples(), model.edge_point_faces(), model.edge_point_count(),
+                stride, exterior);
 }
 
 ColourFit colour_fit(const ReferenceHistogram &box, const SampleHistogram &interior, const SampleHistogram &exterior,

@@ -2,6 +2,7 @@
 // the pose and the flap angle followed frame by frame, in full and in planar mode, without allocation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -146,16 +147,21 @@ TEST(BoxTracking, ThePlanarModeFollowsMotionInTheBoxPlaneAndOneHinge) {
     options.planar_hinge = 0;
     options.max_evaluations = 300;
     double worst_corner = 0.0, worst_angle = 0.0;
+    std::int32_t most_evaluations = 0;
     for (std::size_t t = 1; t < s.frames.size(); ++t) {
         const amb_box_frame f = s.frames[t].view();
         amb_box_track_result result{};
         ASSERT_EQ(amb_box_tracker_track(tracker, model, &f, &state, &options, &result), AMB_OK);
+        most_evaluations = std::max(most_evaluations, result.evaluations);
         worst_corner = std::fmax(worst_corner, corner_error_m(pose_of(state), s.poses[t]));
         worst_angle = std::fmax(worst_angle, std::fabs(state.hinge_angles_rad[0] - s.angles[t]) * 180.0 / M_PI);
     }
     std::printf("planar tracking: worst corner error %.2f mm, flap %.2f deg\n", 1e3 * worst_corner, worst_angle);
     EXPECT_LT(worst_corner, 0.0025);
     EXPECT_LT(worst_angle, 1.5);
+    // Every step ends once its best state is known to 3^-4 of the search box, before the budget is spent.
+    std::printf("planar tracking: at most %d of %d evaluations a step\n", most_evaluations, options.max_evaluations);
+    EXPECT_LT(most_evaluations, options.max_evaluations);
     // Without the hinge in the search the flap stays where it was, and the fit shows it.
     amb_box_state stuck = state_of(s.poses[0], s.angles[0]);
     options.planar_hinge = -1;
