@@ -111,6 +111,14 @@ public:
         return merged;
     }
     void merge() { check_host(tracker_->merge()); }
+    int remove_left_behind(const DepthArray &depth, const DoubleArray &T_cam_before, double tolerance_m) {
+        const host::Frame frame = frame_of(depth, ::py::none(), 0.0);
+        const auto before = transform_in(T_cam_before, "T_cam_before");
+        int removed = 0;
+        check_host(tracker_->remove_left_behind(
+            frame, Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(before.data()), tolerance_m, removed));
+        return removed;
+    }
 
     host::HandTracker &tracker() { return *tracker_; }
     const host::HandTrackerConfig &config() const { return config_; }
@@ -173,6 +181,9 @@ void bind_hand_tracker(::py::module_ &m) {
              ::py::arg("time_s") = 0.0, "aligns the model with the frame; False when the hand is lost")
         .def("merge_if_turned", &PyHandTracker::merge_if_turned, "merges once the model turned by phi_model")
         .def("merge", &PyHandTracker::merge, "merges the last aligned frame now")
+        .def("remove_left_behind", &PyHandTracker::remove_left_behind, ::py::arg("depth_mm"), ::py::arg("T_cam_before"),
+             ::py::arg("tolerance_m") = 0.003,
+             "removes the surfels that stayed where they were at T_cam_before while the hand moved; returns how many")
         .def_property("T_cam_model", [](PyHandTracker &t) { return eigen_transform_out(t.tracker().T_cam_model()); },
                       [](PyHandTracker &t, const DoubleArray &T) {
                           const auto m = transform_in(T, "T_cam_model");

@@ -23,6 +23,7 @@ libcore_sources = files(
   'src/surfel/c_api.cpp',
   'src/surfel/surfel_merge.cpp',
   'src/surfel/surfel_model.cpp',
+  'src/surfel/surfel_removal.cpp',
   'src/kinematics/axis_fit.cpp',
   'src/kinematics/c_api.cpp',
   'src/kinematics/chain.cpp',

@@ -44,6 +44,10 @@ public:
     Status merge_if_turned(bool &merged);
     // Merges the last aligned cloud now.
     Status merge();
+    // After a joint between the hand and part of its box turned from where the model was at T_cam_before to
+    // the pose tracked in frame: removes the model's surfels that stayed behind (libcore's
+    // amb_surfel_model_remove_left_behind).
+    Status remove_left_behind(const Frame &frame, const Eigen::Matrix4d &T_cam_before, double tolerance_m, int &removed);
 
     amb_surfel_model *model() { return model_.handle; }
     const amb_cloud *cloud() const { return cloud_.handle; }

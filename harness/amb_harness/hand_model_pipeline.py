@@ -5,7 +5,9 @@ record_wrist_turn() drives a SimWorld through the turn of Sec. 4.2.3 (from the c
 degrees, to -90 degrees and back: 180 degrees of the wrist seen, a frame about every degree) and keeps the
 frames with their truth, so that one recording can be replayed through trackers with different options;
 build_from_recording() replays it as firmware_host's BuildHandModel does (track every frame, merge every
-phi_model). record_arm_motion() records a short move of the shoulder and elbow after the turn,
+phi_model). Beyond the thesis, remove_what_stays_behind() turns the joints between the wrist joint and
+the hand each way and removes from the model what stayed where it was (what the hand's box held beside the
+hand, a wrist cover). record_arm_motion() records a short move of the shoulder and elbow after the turn,
 track_frames() tracks such frames and tracking_errors() measures tracked poses against the truth. The
 tracker's options are amb_core.hand_tracker_defaults() unless overridden; THESIS_METHOD switches off every
 addition beyond the thesis.
@@ -18,6 +20,10 @@ ARM_JOINTS = ("shoulder_flexion", "elbow_flexion")
 ARM_MOVE_RAD = 0.06
 ARM_SPEED_RAD_S = 0.15
 LIMIT_MARGIN_RAD = 0.05
+# Beyond the thesis: the joints after the wrist joint turn this far each way, so that what the hand's box
+# holds beside the hand and does not follow it (a wrist cover 1-7 cm from their axes) shows itself.
+DISTAL_TURN_RAD = 0.35
+LEFT_BEHIND_TOLERANCE_M = 0.003
 
 # The additions beyond the thesis, off: no normal smoothing, no sub-pixel matching, the frame's normals in
 # the point-to-plane metric, no coarse phase, no removal of unconfirmed surfels.
@@ -88,6 +94,43 @@ def grab_frame(world, keep_noise_free=False):
     frame, truth = world.capture(), world.frame_truth()
     return RecordedFrame(frame.depth_mm, frame.rgb, frame.time, truth.T_cam_hand,
                          truth.depth_noise_free_m if keep_noise_free else None), truth
+
+
+def joints_after_wrist(description):
+    """The joints between the wrist joint and the hand (after it in its group): they turn the hand but not
+    what the wrist joint turns beside it."""
+    wrist = description.joint_names.index(description.wrist_joint)
+    group = description.joints[wrist].group
+    return [i for i, joint in enumerate(description.joints) if i > wrist and joint.group == group]
+
+
+def remove_what_stays_behind(world, description, tracker, speed_deg_s=30.0):
+    """Turns each joint after the wrist joint up and down by DISTAL_TURN_RAD (within its limits) and back,
+    tracking the hand; at each extreme removes the model's surfels that stayed where they were before the
+    joint moved. Returns (frames, frames lost, surfels removed)."""
+    dt = 1.0 / description.camera.rate_hz
+    frames = lost = removed = 0
+    for joint in joints_after_wrist(description):
+        start, spec = world.measured_positions(), description.joints[joint]
+        speeds = np.array([j.max_speed_rad_s for j in description.joints])
+        speeds[joint] = np.radians(speed_deg_s)
+        up = min(DISTAL_TURN_RAD, spec.upper_rad - LIMIT_MARGIN_RAD - start[joint])
+        down = max(-DISTAL_TURN_RAD, spec.lower_rad + LIMIT_MARGIN_RAD - start[joint])
+        before = tracker.T_cam_model
+        for turn in (up, down, 0.0):
+            target = start.copy()
+            target[joint] += turn
+            world.command(target, speeds)
+            tracked = True
+            while not world.is_settled():
+                world.advance(dt)
+                frame = world.capture()
+                frames += 1
+                tracked = tracker.track(frame.depth_mm, frame.rgb, frame.time)
+                lost += not tracked
+            if turn != 0.0 and tracked:
+                removed += tracker.remove_left_behind(frame.depth_mm, before, LEFT_BEHIND_TOLERANCE_M)
+    return frames, lost, removed
 
 
 def build_from_recording(camera, rect, frames, **options):

@@ -7,9 +7,11 @@
   standing in for the wave detector's box (amb eval wave measures that step). The tracker's hand frame is its
   own (the first view's centroid with that camera's axes), so the evaluation needs where it sits on the
   simulated hand: T_hand_tracked, from the truth of the first frame, used only to compare with the truth.
-  Known limit: the hand's box also holds the part of the wrist that the wrist joint turns (BERT's wrist
-  cover); it enters the model, and when a joint between it and the hand turns (BERT's wrist flexion and
-  deviation) it stays behind and holds the tracked motion back (measured: about 0.77 of the true turn).
+  The hand's box also holds the part of the wrist that the wrist joint turns (BERT's wrist cover): it enters
+  the model and, left there, stays behind when a joint between it and the hand turns (BERT's wrist flexion
+  and deviation), holding the tracked turn to about 0.77 of the true one. So, beyond the thesis, those joints
+  then turn each way, LEFT_BEHIND_ROUNDS times, and the surfels that stayed where they were leave the model
+  (hand_model_pipeline.remove_what_stays_behind).
 "truth": the simulator's pose of the hand with Kinect-like tracking noise (the precision of Table 4.1: about
   1 mm and 0.1-0.2 degrees per axis); the hand counts as tracked while at least half as much of it is in
   view as at the start (from the rendered hand mask, so occlusion counts).
@@ -17,12 +19,13 @@
 import numpy as np
 
 import amb_core
-from amb_harness.hand_model_pipeline import build_from_recording, record_wrist_turn
+from amb_harness.hand_model_pipeline import build_from_recording, record_wrist_turn, remove_what_stays_behind
 
 # Table 4.1, average precision of repeated pose measurements: x, y, z in metres, rotations in radians.
 POSITION_SIGMA_M = np.array([1.14, 1.68, 0.31]) * 1e-3
 ROTATION_SIGMA_RAD = np.radians([0.13, 0.10, 0.18])
 VISIBLE_FRACTION = 0.5
+LEFT_BEHIND_ROUNDS = 2
 
 
 class HandModelFailed(RuntimeError):
@@ -42,6 +45,13 @@ class TrackedHand:
         lost = sum(pose is None for pose in poses)
         if lost:
             raise HandModelFailed(f"the tracker lost the hand in {lost} of the wrist turn's {len(frames)} frames")
+        # Each round tracks the distal joints' turns better than the one before, with less left behind.
+        self.surfels_left_behind = 0
+        for _ in range(LEFT_BEHIND_ROUNDS):
+            turns, lost, removed = remove_what_stays_behind(world, world.description, self.tracker)
+            if lost:
+                raise HandModelFailed(f"the tracker lost the hand in {lost} of the distal joints' {turns} frames")
+            self.surfels_left_behind += removed
         # The tracked hand frame in the simulated hand body's frame (the model's frame is the first frame's
         # camera frame).
         self.T_hand_tracked = np.linalg.inv(frames[0].T_cam_hand) @ self.tracker.T_model_hand

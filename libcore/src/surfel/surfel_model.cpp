@@ -1,4 +1,4 @@
-// surfel_model.cpp: the surfel model's memory, loading, Eq. 4.8 and the removal of unconfirmed surfels.
+// surfel_model.cpp: the surfel model's memory, loading and Eq. 4.8.
 #include "amb/surfel/surfel_model.hpp"
 
 #include <algorithm>
@@ -83,31 +83,6 @@ int SurfelModel::set(std::int32_t count, const float *positions, const float *no
     merges_ = 0;
     error_.clear();
     return AMB_OK;
-}
-
-std::int32_t SurfelModel::remove_unconfirmed() {
-    if (config_.confirm_count == 0) return 0;
-    std::int32_t kept = 0;
-    for (std::int32_t i = 0; i < count_; ++i) {
-        // Merges made since surfel i was created (merges_ already counts the current one).
-        const std::int32_t age = merges_ - 1 - created_at_[i];
-        if (age >= config_.confirm_merges && confirmations_[i] < config_.confirm_count) continue;
-        if (kept != i) {
-            for (int c = 0; c < 3; ++c) {
-                positions_[3 * kept + c] = positions_[3 * i + c];
-                normals_[3 * kept + c] = normals_[3 * i + c];
-                colours_[3 * kept + c] = colours_[3 * i + c];
-            }
-            radii_[kept] = radii_[i];
-            confirmations_[kept] = confirmations_[i];
-            created_at_[kept] = created_at_[i];
-            colour_view_[kept] = colour_view_[i];
-        }
-        ++kept;
-    }
-    const std::int32_t removed = count_ - kept;
-    count_ = kept;
-    return removed;
 }
 
 }  // namespace amb

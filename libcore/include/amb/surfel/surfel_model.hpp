@@ -26,6 +26,8 @@ public:
 
     int start(const DepthCloud &cloud, const Matrix4 &T_cam_model, amb_surfel_merge_stats &stats);
     int merge(const DepthCloud &cloud, const Matrix4 &T_cam_model, amb_surfel_merge_stats &stats);
+    int remove_left_behind(const amb_depth_image &depth, const Matrix4 &T_cam_before, const Matrix4 &T_cam_now,
+                           double tolerance_m, std::int32_t &removed);
     int set(std::int32_t count, const float *positions, const float *normals, const float *radii,
             const std::uint8_t *colours, const std::int32_t *confirmations);
 
@@ -43,6 +45,9 @@ private:
     void make_surfel(std::int32_t i, const DepthCloud &cloud, std::int32_t j, const Matrix4 &T_model_cam);
     void observe_again(std::int32_t i, const DepthCloud &cloud, std::int32_t j, const Matrix4 &T_model_cam);
     std::int32_t remove_unconfirmed();
+    // Removes the surfels i for which drop(i) holds, keeping the others in order; returns how many went.
+    template <class Drop>
+    std::int32_t remove_where(Drop drop);
 
     Config config_;
     ErrorText error_;

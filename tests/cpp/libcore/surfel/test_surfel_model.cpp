@@ -1,7 +1,8 @@
 // The surfel model (Sec. 4.2.3.2): Eq. 4.8 radii, the d_max merge rules, colour and radius updates, the
-// confirmation window, capacity, noise averaging, no allocation.
+// confirmation window, removal of what stayed behind, capacity, noise averaging, no allocation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -191,6 +192,46 @@ TEST(SurfelModel, SurfelsNeverConfirmedWithinTheWindowAreRemoved) {
     EXPECT_EQ(amb_surfel_model_count(f.model), left);
     for (int32_t i = 0; i < left; ++i) ASSERT_GE(amb_surfel_model_confirmations(f.model)[i], 2);
     EXPECT_LT(amb_surfel_model_positions(f.model)[0], 0.0f);  // the left half, in order
+}
+
+TEST(SurfelModel, SurfelsThatStayedBehindWhileTheHandMovedAreRemoved) {
+    // The first view: a "hand" strip (u 100-199) and a static strip beside it (u 250-349), both 1 m away.
+    std::vector<uint16_t> first = wall(1000, 100, 199), static_part = wall(1000, 250, 349);
+    for (size_t i = 0; i < first.size(); ++i) first[i] = std::max(first[i], static_part[i]);
+    Fusion f;
+    ASSERT_EQ(f.start(first), AMB_OK);
+    const int32_t count = amb_surfel_model_count(f.model);
+    auto is_hand = [&](int32_t i) { return amb_surfel_model_positions(f.model)[3 * i] < (200.0f - 319.5f) / 525.0f; };
+    int32_t hand = 0;
+    for (int32_t i = 0; i < count; ++i) hand += is_hand(i);
+    ASSERT_GT(hand, 20000);
+    ASSERT_GT(count - hand, 20000);
+    // The hand came 10 cm nearer (the tracked pose); the static strip stayed where it was.
+    std::vector<uint16_t> after = wall(1000, 250, 349);
+    for (int v = 0; v < 480; ++v)
+        for (int u = 70; u <= 190; ++u) after[v * 640 + u] = 900;
+    const double now[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, -0.1, 0, 0, 0, 1};
+    const amb_depth_image view{after.data(), 640, 480, 640};
+    // Where the nearer pose puts a static surfel, the frame shows its strip 10 cm behind it, or nothing.
+    int32_t seen_behind = 0;
+    for (int32_t i = 0; i < count; ++i) {
+        if (is_hand(i)) continue;
+        const float *p = amb_surfel_model_positions(f.model) + 3 * i;
+        const long u = std::lround(525.0 * p[0] / (p[2] - 0.1) + 319.5), v = std::lround(525.0 * p[1] / (p[2] - 0.1) + 239.5);
+        seen_behind += u >= 0 && u < 640 && v >= 0 && v < 480 && after[v * 640 + u] == 1000;
+    }
+    ASSERT_GT(seen_behind, (count - hand) / 2);
+    int32_t removed = -1;
+    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &view, kIdentity, now, 0.003, &removed), AMB_OK);
+    ASSERT_EQ(amb_surfel_model_count(f.model), count - removed);
+    int32_t hand_kept = 0;
+    for (int32_t i = 0; i < amb_surfel_model_count(f.model); ++i) hand_kept += is_hand(i);
+    EXPECT_EQ(hand_kept, hand) << "every surfel that followed the hand stays";
+    EXPECT_EQ(removed, seen_behind) << "the static strip's surfels go where the frame shows it";
+    // Nothing moved: nothing stayed behind.
+    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &view, kIdentity, kIdentity, 0.003, &removed), AMB_OK);
+    EXPECT_EQ(removed, 0);
+    EXPECT_EQ(amb_surfel_model_remove_left_behind(f.model, &view, kIdentity, now, 0.0, &removed), AMB_E_INVALID_ARGUMENT);
 }
 
 TEST(SurfelModel, MergingRepeatedNoisyViewsAveragesTheNoiseAway) {

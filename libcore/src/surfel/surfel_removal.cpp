@@ -1,0 +1,81 @@
+// surfel_removal.cpp: removing surfels: those not confirmed within their window, and those that stayed
+// behind while the hand moved.
+#include <cmath>
+
+#include "amb/surfel/surfel_model.hpp"
+
+namespace amb {
+
+template <class Drop>
+std::int32_t SurfelModel::remove_where(Drop drop) {
+    std::int32_t kept = 0;
+    for (std::int32_t i = 0; i < count_; ++i) {
+        if (drop(i)) continue;
+        if (kept != i) {
+            for (int c = 0; c < 3; ++c) {
+                positions_[3 * kept + c] = positions_[3 * i + c];
+                normals_[3 * kept + c] = normals_[3 * i + c];
+                colours_[3 * kept + c] = colours_[3 * i + c];
+            }
+            radii_[kept] = radii_[i];
+            confirmations_[kept] = confirmations_[i];
+            created_at_[kept] = created_at_[i];
+            colour_view_[kept] = colour_view_[i];
+        }
+        ++kept;
+    }
+    const std::int32_t removed = count_ - kept;
+    count_ = kept;
+    return removed;
+}
+
+std::int32_t SurfelModel::remove_unconfirmed() {
+    if (config_.confirm_count == 0) return 0;
+    return remove_where([&](std::int32_t i) {
+        // Merges made since surfel i was created (merges_ already counts the current one).
+        const std::int32_t age = merges_ - 1 - created_at_[i];
+        return age >= config_.confirm_merges && confirmations_[i] < config_.confirm_count;
+    });
+}
+
+namespace {
+
+// How far behind surfel position q (model frame) at pose (r, t) the depth image's surface is, in metres;
+// NaN when the surfel faces away, projects outside the image or its pixel has no reading.
+float depth_behind(const amb_depth_image &depth, const amb_intrinsics &k, const Eigen::Matrix3f &r,
+                   const Eigen::Vector3f &t, const float *q, const float *normal) {
+    const Eigen::Vector3f p = r * Eigen::Map<const Eigen::Vector3f>(q) + t;
+    const Eigen::Vector3f n = r * Eigen::Map<const Eigen::Vector3f>(normal);
+    if (!(p.z() > 0.0f) || n.dot(p) >= 0.0f) return NAN;
+    const long u = std::lround(k.fx * p.x() / p.z() + k.cx), v = std::lround(k.fy * p.y() / p.z() + k.cy);
+    if (u < 0 || v < 0 || u >= k.width || v >= k.height) return NAN;
+    const std::uint16_t reading = depth.depth_mm[v * depth.stride + u];
+    return reading == 0 ? NAN : 1e-3f * static_cast<float>(reading) - p.z();
+}
+
+}  // namespace
+
+int SurfelModel::remove_left_behind(const amb_depth_image &depth, const Matrix4 &T_cam_before, const Matrix4 &T_cam_now,
+                                    double tolerance_m, std::int32_t &removed) {
+    removed = 0;
+    const amb_intrinsics &k = config_.camera;
+    if (depth.width != k.width || depth.height != k.height || depth.stride < depth.width)
+        return error_.fail(AMB_E_INVALID_ARGUMENT, "depth image %dx%d (stride %d) is not the camera's %dx%d",
+                           depth.width, depth.height, depth.stride, k.width, k.height);
+    if (!is_rigid_transform(T_cam_before) || !is_rigid_transform(T_cam_now))
+        return error_.fail(AMB_E_INVALID_ARGUMENT, "T_cam_before or T_cam_now is not a rigid transform");
+    if (!(tolerance_m > 0) || !std::isfinite(tolerance_m))
+        return error_.fail(AMB_E_INVALID_ARGUMENT, "tolerance_m %g must be > 0", tolerance_m);
+    const Eigen::Matrix3f r0 = T_cam_before.topLeftCorner<3, 3>().cast<float>(), r1 = T_cam_now.topLeftCorner<3, 3>().cast<float>();
+    const Eigen::Vector3f t0 = T_cam_before.topRightCorner<3, 1>().cast<float>(), t1 = T_cam_now.topRightCorner<3, 1>().cast<float>();
+    const float tolerance = static_cast<float>(tolerance_m);
+    removed = remove_where([&](std::int32_t i) {
+        const float where_it_was = depth_behind(depth, k, r0, t0, positions_ + 3 * i, normals_ + 3 * i);
+        const float where_it_is = depth_behind(depth, k, r1, t1, positions_ + 3 * i, normals_ + 3 * i);
+        return std::fabs(where_it_was) < tolerance && std::fabs(where_it_is) > 2.0f * tolerance;
+    });
+    error_.clear();
+    return AMB_OK;
+}
+
+}  // namespace amb
