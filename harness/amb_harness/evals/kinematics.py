@@ -8,6 +8,7 @@ grid's error histograms (grid_errors.png, Fig. 4.14). Against the simulator's tr
   axis_dir_err_deg_*   angle between each identified axis and the true one at the reference pose
   axis_pos_err_mm_*    distance of the identified axis point (the one nearest the hand) from the true axis,
                        over the revolute joints (a prismatic joint's axis has a direction only)
+  axis_err_by_joint    each joint's direction (deg) and position (mm) errors
   endpoint_*           the same for the thesis's screw between the sweep's extreme poses (for comparison)
   prismatic_*          the joints the MJCF makes prismatic (slides): how many were identified as prismatic,
                        and the angle between their identified and true directions; joints_misclassified

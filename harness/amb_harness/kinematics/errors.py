@@ -9,17 +9,20 @@ from amb_harness.robot_description import PRISMATIC
 
 def axis_errors(run, description):
     """Direction and position errors (degrees, mm) of the fitted axes and of the thesis's endpoint screws;
-    positions of the truly revolute joints only (a prismatic joint's axis has a direction alone)."""
+    positions of the truly revolute joints only (a prismatic joint's axis has a direction alone); also each
+    joint's own errors (axis_err_by_joint)."""
     index = {j.name: i for i, j in enumerate(description.joints)}
-    fit_dir, fit_pos, end_dir, end_pos, prismatic_dir = [], [], [], [], []
+    fit_dir, fit_pos, end_dir, end_pos, prismatic_dir, by_joint = [], [], [], [], [], {}
     for joint in run.model.joints:
         true_direction, true_point = run.true_axes[joint["robot_joint"]]
         error = angle_deg(joint["direction"], true_direction)
         fit_dir.append(error)
+        by_joint[joint["name"]] = {"dir_deg": round(error, 3)}
         if description.joints[joint["robot_joint"]].type == PRISMATIC:
             prismatic_dir.append(error)
         else:
             fit_pos.append(line_distance(joint["point"], true_point, true_direction) * 1e3)
+            by_joint[joint["name"]]["pos_mm"] = round(fit_pos[-1], 2)
     for identified in run.identified:
         robot_joint = index[identified["name"]]
         true_direction, true_point = run.true_axes[robot_joint]
@@ -30,7 +33,7 @@ def axis_errors(run, description):
     return {"axis_dir_err_deg_max": largest(fit_dir), "axis_dir_err_deg_mean": mean(fit_dir),
             "axis_pos_err_mm_max": largest(fit_pos), "axis_pos_err_mm_mean": mean(fit_pos),
             "endpoint_axis_dir_err_deg_max": largest(end_dir), "endpoint_axis_pos_err_mm_max": largest(end_pos),
-            "prismatic_dir_err_deg_max": largest(prismatic_dir)}
+            "prismatic_dir_err_deg_max": largest(prismatic_dir), "axis_err_by_joint": by_joint}
 
 
 def joint_types(model, description):
