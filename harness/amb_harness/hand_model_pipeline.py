@@ -69,24 +69,35 @@ def record_wrist_turn(world, description, speed_deg_s=30.0, keep_noise_free=Fals
     """Frames at the camera rate while the wrist turns 0 -> +90 -> -90 -> 0 degrees (each way no closer to
     its limits than LIMIT_MARGIN_RAD); returns the first frame's hand rectangle (from the truth's mask,
     standing in for the wave detector's box) and the frames."""
-    dt = 1.0 / description.camera.rate_hz
     wrist = description.joint_names.index(description.wrist_joint)
     start = world.measured_positions()
-    speeds = np.array([joint.max_speed_rad_s for joint in description.joints])
-    speeds[wrist] = np.radians(speed_deg_s)
-    spec = description.joints[wrist]
-    up = min(np.radians(90.0), spec.upper_rad - LIMIT_MARGIN_RAD - start[wrist])
-    down = max(-np.radians(90.0), spec.lower_rad + LIMIT_MARGIN_RAD - start[wrist])
+    up, down = turns_within_limits(description.joints[wrist], start[wrist], np.radians(90.0))
     first, truth = grab_frame(world, keep_noise_free)
     frames = [first]
     for turn in (up, down, 0.0):
-        target = start.copy()
-        target[wrist] = start[wrist] + turn
-        world.command(target, speeds)
-        while not world.is_settled():
-            world.advance(dt)
+        for _ in joint_motion(world, description, wrist, start, turn, np.radians(speed_deg_s)):
             frames.append(grab_frame(world, keep_noise_free)[0])
     return hand_rect(truth.hand_mask), frames
+
+
+def turns_within_limits(joint, reading, turn_rad):
+    """The turns up and down by turn_rad from reading, each stopping LIMIT_MARGIN_RAD short of the joint's
+    limits."""
+    return (min(turn_rad, joint.upper_rad - LIMIT_MARGIN_RAD - reading),
+            max(-turn_rad, joint.lower_rad + LIMIT_MARGIN_RAD - reading))
+
+
+def joint_motion(world, description, joint, start, offset_rad, speed_rad_s):
+    """Commands joint to its start reading plus offset_rad at speed_rad_s, the others held at start, and
+    yields after each camera period until every joint has settled."""
+    target = start.copy()
+    target[joint] += offset_rad
+    speeds = np.array([j.max_speed_rad_s for j in description.joints])
+    speeds[joint] = speed_rad_s
+    world.command(target, speeds)
+    while not world.is_settled():
+        world.advance(1.0 / description.camera.rate_hz)
+        yield
 
 
 def grab_frame(world, keep_noise_free=False):
@@ -108,25 +119,17 @@ def remove_what_stays_behind(world, description, tracker, speed_deg_s=30.0):
     """Turns each joint after the wrist joint up and down by DISTAL_TURN_RAD (within its limits) and back,
     tracking the hand; at each extreme removes the model's surfels that stayed where they were before the
     joint moved. Returns (frames, frames lost, surfels removed)."""
-    dt = 1.0 / description.camera.rate_hz
     frames = lost = removed = 0
     for joint in joints_after_wrist(description):
-        start, spec = world.measured_positions(), description.joints[joint]
-        speeds = np.array([j.max_speed_rad_s for j in description.joints])
-        speeds[joint] = np.radians(speed_deg_s)
-        up = min(DISTAL_TURN_RAD, spec.upper_rad - LIMIT_MARGIN_RAD - start[joint])
-        down = max(-DISTAL_TURN_RAD, spec.lower_rad + LIMIT_MARGIN_RAD - start[joint])
+        start = world.measured_positions()
+        up, down = turns_within_limits(description.joints[joint], start[joint], DISTAL_TURN_RAD)
         before = tracker.T_cam_model
         for turn in (up, down, 0.0):
-            target = start.copy()
-            target[joint] += turn
-            world.command(target, speeds)
-            tracked = True
-            while not world.is_settled():
-                world.advance(dt)
+            frame, tracked = None, False
+            for _ in joint_motion(world, description, joint, start, turn, np.radians(speed_deg_s)):
                 frame = world.capture()
-                frames += 1
                 tracked = tracker.track(frame.depth_mm, frame.rgb, frame.time)
+                frames += 1
                 lost += not tracked
             if turn != 0.0 and tracked:
                 removed += tracker.remove_left_behind(frame.depth_mm, before, LEFT_BEHIND_TOLERANCE_M)
