@@ -146,17 +146,23 @@ Status HandTracker::merge() {
     return Status::ok();
 }
 
-Status HandTracker::remove_left_behind(const Frame &frame, const Eigen::Matrix4d &T_cam_before, double tolerance_m,
-                                      int &removed) {
-    removed = 0;
-    if (!started_) return Status::error(Status::Code::invalid_argument, "remove_left_behind before start");
+Status HandTracker::observe_left_behind(const Frame &frame, const Eigen::Matrix4d &T_cam_before, double tolerance_m) {
+    if (!started_) return Status::error(Status::Code::invalid_argument, "observe_left_behind before start");
     if (!frame.depth_mm) return Status::error(Status::Code::invalid_argument, "the frame has no depth image");
     const amb_depth_image depth{frame.depth_mm, frame.width, frame.height, frame.width};
     double before[16], now[16];
     amb::transform_to_row_major(T_cam_before, before);
     amb::transform_to_row_major(T_cam_model_, now);
+    const int status = amb_surfel_model_observe_left_behind(model_.handle, &depth, before, now, tolerance_m);
+    if (status != AMB_OK) return libcore_failure("surfel model", status, amb_surfel_model_last_error(model_.handle));
+    return Status::ok();
+}
+
+Status HandTracker::remove_left_behind(int &removed) {
+    removed = 0;
+    if (!started_) return Status::error(Status::Code::invalid_argument, "remove_left_behind before start");
     int32_t count = 0;
-    const int status = amb_surfel_model_remove_left_behind(model_.handle, &depth, before, now, tolerance_m, &count);
+    const int status = amb_surfel_model_remove_left_behind(model_.handle, &count);
     if (status != AMB_OK) return libcore_failure("surfel model", status, amb_surfel_model_last_error(model_.handle));
     removed = count;
     return Status::ok();

@@ -44,10 +44,12 @@ public:
     Status merge_if_turned(bool &merged);
     // Merges the last aligned cloud now.
     Status merge();
-    // After a joint between the hand and part of its box turned from where the model was at T_cam_before to
-    // the pose tracked in frame: removes the model's surfels that stayed behind (libcore's
+    // While a joint between the hand and part of its box turns from where the model was at T_cam_before:
+    // observe_left_behind() counts the frame just tracked as evidence per surfel, and remove_left_behind()
+    // then removes the surfels that stayed behind (libcore's amb_surfel_model_observe_left_behind and
     // amb_surfel_model_remove_left_behind).
-    Status remove_left_behind(const Frame &frame, const Eigen::Matrix4d &T_cam_before, double tolerance_m, int &removed);
+    Status observe_left_behind(const Frame &frame, const Eigen::Matrix4d &T_cam_before, double tolerance_m);
+    Status remove_left_behind(int &removed);
 
     amb_surfel_model *model() { return model_.handle; }
     const amb_cloud *cloud() const { return cloud_.handle; }

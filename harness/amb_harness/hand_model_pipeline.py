@@ -117,22 +117,23 @@ def joints_after_wrist(description):
 
 def remove_what_stays_behind(world, description, tracker, speed_deg_s=30.0):
     """Turns each joint after the wrist joint up and down by DISTAL_TURN_RAD (within its limits) and back,
-    tracking the hand; at each extreme removes the model's surfels that stayed where they were before the
-    joint moved. Returns (frames, frames lost, surfels removed)."""
+    tracking the hand; every tracked frame counts, per surfel, as showing it stayed where it was before the
+    joint moved or followed the hand, and after each joint's turns the surfels shown staying go. Returns
+    (frames, frames lost, surfels removed)."""
     frames = lost = removed = 0
     for joint in joints_after_wrist(description):
         start = world.measured_positions()
         up, down = turns_within_limits(description.joints[joint], start[joint], DISTAL_TURN_RAD)
         before = tracker.T_cam_model
         for turn in (up, down, 0.0):
-            frame, tracked = None, False
             for _ in joint_motion(world, description, joint, start, turn, np.radians(speed_deg_s)):
                 frame = world.capture()
-                tracked = tracker.track(frame.depth_mm, frame.rgb, frame.time)
                 frames += 1
-                lost += not tracked
-            if turn != 0.0 and tracked:
-                removed += tracker.remove_left_behind(frame.depth_mm, before, LEFT_BEHIND_TOLERANCE_M)
+                if tracker.track(frame.depth_mm, frame.rgb, frame.time):
+                    tracker.observe_left_behind(frame.depth_mm, before, LEFT_BEHIND_TOLERANCE_M)
+                else:
+                    lost += 1
+        removed += tracker.remove_left_behind()
     return frames, lost, removed
 
 

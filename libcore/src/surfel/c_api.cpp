@@ -34,13 +34,18 @@ int amb_surfel_model_merge(amb_surfel_model *model, const amb_cloud *cloud, cons
     return model->merge(*cloud, amb::transform_from_row_major(T_cam_model), stats ? *stats : local);
 }
 
-int amb_surfel_model_remove_left_behind(amb_surfel_model *model, const amb_depth_image *depth,
-                                        const double T_cam_before[16], const double T_cam_now[16],
-                                        double tolerance_m, int32_t *removed) {
+int amb_surfel_model_observe_left_behind(amb_surfel_model *model, const amb_depth_image *depth,
+                                         const double T_cam_before[16], const double T_cam_now[16], double tolerance_m) {
     if (!model || !depth || !depth->depth_mm || !T_cam_before || !T_cam_now) return AMB_E_INVALID_ARGUMENT;
-    int32_t local;
-    return model->remove_left_behind(*depth, amb::transform_from_row_major(T_cam_before),
-                                     amb::transform_from_row_major(T_cam_now), tolerance_m, removed ? *removed : local);
+    return model->observe_left_behind(*depth, amb::transform_from_row_major(T_cam_before),
+                                      amb::transform_from_row_major(T_cam_now), tolerance_m);
+}
+
+int amb_surfel_model_remove_left_behind(amb_surfel_model *model, int32_t *removed) {
+    if (!model) return AMB_E_INVALID_ARGUMENT;
+    const int32_t count = model->remove_left_behind();
+    if (removed) *removed = count;
+    return AMB_OK;
 }
 
 int amb_surfel_model_set(amb_surfel_model *model, int32_t count, const float *positions, const float *normals,

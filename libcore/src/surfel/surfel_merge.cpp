@@ -18,6 +18,7 @@ void SurfelModel::make_surfel(std::int32_t i, const DepthCloud &cloud, std::int3
     confirmations_[i] = 1;
     created_at_[i] = merges_;
     colour_view_[i] = facing;
+    stayed_votes_[i] = followed_votes_[i] = 0;
 }
 
 void SurfelModel::observe_again(std::int32_t i, const DepthCloud &cloud, std::int32_t j, const Matrix4 &T_model_cam) {

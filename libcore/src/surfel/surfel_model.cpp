@@ -37,6 +37,8 @@ void SurfelModel::lay_out(MemoryLayout &layout, const Config &c, SurfelModel *se
     std::int32_t *confirmations = layout.take<std::int32_t>(m);
     std::int32_t *created_at = layout.take<std::int32_t>(m);
     float *colour_view = layout.take<float>(m);
+    std::int32_t *stayed_votes = layout.take<std::int32_t>(m);
+    std::int32_t *followed_votes = layout.take<std::int32_t>(m);
     float *nearest_depth = layout.take<float>(n);
     std::int32_t *surfel_of_point = layout.take<std::int32_t>(n);
     if (!self) return;
@@ -47,6 +49,8 @@ void SurfelModel::lay_out(MemoryLayout &layout, const Config &c, SurfelModel *se
     self->confirmations_ = confirmations;
     self->created_at_ = created_at;
     self->colour_view_ = colour_view;
+    self->stayed_votes_ = stayed_votes;
+    self->followed_votes_ = followed_votes;
     self->nearest_depth_ = nearest_depth;
     self->surfel_of_point_ = surfel_of_point;
 }
@@ -78,6 +82,7 @@ int SurfelModel::set(std::int32_t count, const float *positions, const float *no
         confirmations_[i] = confirmations ? confirmations[i] : 1;
         created_at_[i] = 0;
         colour_view_[i] = 0.0f;
+        stayed_votes_[i] = followed_votes_[i] = 0;
     }
     count_ = count;
     merges_ = 0;

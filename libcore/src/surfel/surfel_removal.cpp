@@ -1,5 +1,5 @@
-// surfel_removal.cpp: removing surfels: those not confirmed within their window, and those that stayed
-// behind while the hand moved.
+// surfel_removal.cpp: removing surfels: those not confirmed within their window, and those that frame after
+// frame stayed behind while the hand moved.
 #include <cmath>
 
 #include "amb/surfel/surfel_model.hpp"
@@ -21,6 +21,8 @@ std::int32_t SurfelModel::remove_where(Drop drop) {
             confirmations_[kept] = confirmations_[i];
             created_at_[kept] = created_at_[i];
             colour_view_[kept] = colour_view_[i];
+            stayed_votes_[kept] = stayed_votes_[i];
+            followed_votes_[kept] = followed_votes_[i];
         }
         ++kept;
     }
@@ -55,9 +57,8 @@ float depth_behind(const amb_depth_image &depth, const amb_intrinsics &k, const 
 
 }  // namespace
 
-int SurfelModel::remove_left_behind(const amb_depth_image &depth, const Matrix4 &T_cam_before, const Matrix4 &T_cam_now,
-                                    double tolerance_m, std::int32_t &removed) {
-    removed = 0;
+int SurfelModel::observe_left_behind(const amb_depth_image &depth, const Matrix4 &T_cam_before, const Matrix4 &T_cam_now,
+                                     double tolerance_m) {
     const amb_intrinsics &k = config_.camera;
     if (depth.width != k.width || depth.height != k.height || depth.stride < depth.width)
         return error_.fail(AMB_E_INVALID_ARGUMENT, "depth image %dx%d (stride %d) is not the camera's %dx%d",
@@ -68,14 +69,27 @@ int SurfelModel::remove_left_behind(const amb_depth_image &depth, const Matrix4 
         return error_.fail(AMB_E_INVALID_ARGUMENT, "tolerance_m %g must be > 0", tolerance_m);
     const Eigen::Matrix3f r0 = T_cam_before.topLeftCorner<3, 3>().cast<float>(), r1 = T_cam_now.topLeftCorner<3, 3>().cast<float>();
     const Eigen::Vector3f t0 = T_cam_before.topRightCorner<3, 1>().cast<float>(), t1 = T_cam_now.topRightCorner<3, 1>().cast<float>();
-    const float tolerance = static_cast<float>(tolerance_m);
-    removed = remove_where([&](std::int32_t i) {
-        const float where_it_was = depth_behind(depth, k, r0, t0, positions_ + 3 * i, normals_ + 3 * i);
-        const float where_it_is = depth_behind(depth, k, r1, t1, positions_ + 3 * i, normals_ + 3 * i);
-        return std::fabs(where_it_was) < tolerance && std::fabs(where_it_is) > 2.0f * tolerance;
-    });
+    const float near = static_cast<float>(tolerance_m), far = 2.0f * near;
+    for (std::int32_t i = 0; i < count_; ++i) {
+        const float where_it_was = std::fabs(depth_behind(depth, k, r0, t0, positions_ + 3 * i, normals_ + 3 * i));
+        const float where_it_is = std::fabs(depth_behind(depth, k, r1, t1, positions_ + 3 * i, normals_ + 3 * i));
+        // NaN (not seen in one of the poses) compares false: no vote.
+        stayed_votes_[i] += where_it_was < near && where_it_is > far;
+        followed_votes_[i] += where_it_is < near && where_it_was > far;
+    }
     error_.clear();
     return AMB_OK;
+}
+
+std::int32_t SurfelModel::remove_left_behind() {
+    // A surfel goes on repeated evidence that outweighs the frames showing it followed the hand: a single
+    // noisy frame, or a hand surfel that the moving hand happened to cover again, is not enough.
+    constexpr std::int32_t kMinStayedVotes = 2, kStayedOverFollowed = 2;
+    const std::int32_t removed = remove_where([&](std::int32_t i) {
+        return stayed_votes_[i] >= kMinStayedVotes && stayed_votes_[i] > kStayedOverFollowed * followed_votes_[i];
+    });
+    for (std::int32_t i = 0; i < count_; ++i) stayed_votes_[i] = followed_votes_[i] = 0;
+    return removed;
 }
 
 }  // namespace amb

@@ -221,17 +221,39 @@ TEST(SurfelModel, SurfelsThatStayedBehindWhileTheHandMovedAreRemoved) {
         seen_behind += u >= 0 && u < 640 && v >= 0 && v < 480 && after[v * 640 + u] == 1000;
     }
     ASSERT_GT(seen_behind, (count - hand) / 2);
+    auto observe = [&](const amb_depth_image &frame, const double *T_now) {
+        return amb_surfel_model_observe_left_behind(f.model, &frame, kIdentity, T_now, 0.003);
+    };
     int32_t removed = -1;
-    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &view, kIdentity, now, 0.003, &removed), AMB_OK);
+    // One frame is not enough evidence.
+    ASSERT_EQ(observe(view, now), AMB_OK);
+    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &removed), AMB_OK);
+    EXPECT_EQ(removed, 0);
+    // Two frames showing the static strip where it was, one showing it where the hand went: not enough either.
+    std::vector<uint16_t> strip_followed = wall(900, 250, 349);
+    for (int v = 0; v < 480; ++v)
+        for (int u = 70; u <= 190; ++u) strip_followed[v * 640 + u] = 900;
+    const amb_depth_image followed{strip_followed.data(), 640, 480, 640};
+    ASSERT_EQ(observe(view, now), AMB_OK);
+    ASSERT_EQ(observe(view, now), AMB_OK);
+    ASSERT_EQ(observe(followed, now), AMB_OK);
+    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &removed), AMB_OK);
+    EXPECT_EQ(removed, 0);
+    // Two frames showing it stayed (the counts start again after each removal): it goes.
+    ASSERT_EQ(observe(view, now), AMB_OK);
+    ASSERT_EQ(observe(view, now), AMB_OK);
+    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &removed), AMB_OK);
     ASSERT_EQ(amb_surfel_model_count(f.model), count - removed);
     int32_t hand_kept = 0;
     for (int32_t i = 0; i < amb_surfel_model_count(f.model); ++i) hand_kept += is_hand(i);
     EXPECT_EQ(hand_kept, hand) << "every surfel that followed the hand stays";
     EXPECT_EQ(removed, seen_behind) << "the static strip's surfels go where the frame shows it";
     // Nothing moved: nothing stayed behind.
-    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &view, kIdentity, kIdentity, 0.003, &removed), AMB_OK);
+    ASSERT_EQ(observe(view, kIdentity), AMB_OK);
+    ASSERT_EQ(observe(view, kIdentity), AMB_OK);
+    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &removed), AMB_OK);
     EXPECT_EQ(removed, 0);
-    EXPECT_EQ(amb_surfel_model_remove_left_behind(f.model, &view, kIdentity, now, 0.0, &removed), AMB_E_INVALID_ARGUMENT);
+    EXPECT_EQ(amb_surfel_model_observe_left_behind(f.model, &view, kIdentity, now, 0.0), AMB_E_INVALID_ARGUMENT);
 }
 
 TEST(SurfelModel, MergingRepeatedNoisyViewsAveragesTheNoiseAway) {
