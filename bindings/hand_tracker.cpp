@@ -3,7 +3,7 @@
 //
 // Keyword options override hand_tracker_defaults(): phi_model_deg, d_max_m, confirm_count, confirm_merges,
 // capacity, max_depth_step_m, erosion_radius_px, normal_smoothing_px, subpixel_matching, model_normals,
-// coarse_stride, max_distance_m, max_normal_angle_deg, rect_padding_px, near_quantile, near_margin_m.
+// coarse_stride, fine_max_distance_m, max_distance_m, max_normal_angle_deg, rect_padding_px, near_quantile, near_margin_m.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -49,6 +49,7 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
         else if (key == "subpixel_matching") c.icp.subpixel_matching = value.cast<bool>();
         else if (key == "model_normals") c.icp.model_normals = value.cast<bool>();
         else if (key == "coarse_stride") c.icp.coarse_stride = value.cast<int>();
+        else if (key == "fine_max_distance_m") c.icp.fine_max_distance_m = value.cast<double>();
         else if (key == "max_distance_m") c.icp.max_distance_m = value.cast<double>();
         else if (key == "max_normal_angle_deg") c.icp.max_normal_angle_rad = value.cast<double>() * M_PI / 180.0;
         else if (key == "rect_padding_px") c.rect_padding_px = value.cast<int>();
@@ -72,6 +73,7 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
     d["subpixel_matching"] = c.icp.subpixel_matching != 0;
     d["model_normals"] = c.icp.model_normals != 0;
     d["coarse_stride"] = c.icp.coarse_stride;
+    d["fine_max_distance_m"] = c.icp.fine_max_distance_m;
     d["max_distance_m"] = c.icp.max_distance_m;
     d["max_normal_angle_deg"] = c.icp.max_normal_angle_rad * 180.0 / M_PI;
     d["rect_padding_px"] = c.rect_padding_px;

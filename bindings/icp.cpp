@@ -103,17 +103,19 @@ void bind_icp(::py::module_ &m) {
         .def(::py::init([](int max_points, const amb_intrinsics &camera, int max_iterations, double max_distance_m,
                            double max_normal_angle_rad, double converged_rotation_rad, double converged_translation_m,
                            int min_inliers, double min_inlier_fraction, bool subpixel_matching, bool model_normals,
-                           int coarse_stride) {
+                           int coarse_stride, double fine_max_distance_m) {
                  return new PyProjectiveIcp(amb_icp_config{max_points, camera, max_iterations, max_distance_m,
                                                            max_normal_angle_rad, converged_rotation_rad,
                                                            converged_translation_m, min_inliers, min_inlier_fraction,
-                                                           subpixel_matching, model_normals, coarse_stride});
+                                                           subpixel_matching, model_normals, coarse_stride,
+                                                           fine_max_distance_m});
              }),
              ::py::arg("max_points"), ::py::arg("camera"), ::py::arg("max_iterations") = 30,
              ::py::arg("max_distance_m") = 0.02, ::py::arg("max_normal_angle_rad") = 0.7854,
              ::py::arg("converged_rotation_rad") = 1e-4, ::py::arg("converged_translation_m") = 2e-5,
              ::py::arg("min_inliers") = 100, ::py::arg("min_inlier_fraction") = 0.2,
-             ::py::arg("subpixel_matching") = true, ::py::arg("model_normals") = true, ::py::arg("coarse_stride") = 4)
+             ::py::arg("subpixel_matching") = true, ::py::arg("model_normals") = true, ::py::arg("coarse_stride") = 4,
+             ::py::arg("fine_max_distance_m") = 0.0)
         .def("align", &PyProjectiveIcp::align, ::py::arg("positions"), ::py::arg("normals"), ::py::arg("frame"),
              ::py::arg("T_guess"), "aligns the model (points and normals, model frame) with the frame's cloud")
         .def_property_readonly("memory_bytes", &PyProjectiveIcp::memory_bytes);

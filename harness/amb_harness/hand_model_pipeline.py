@@ -26,9 +26,9 @@ DISTAL_TURN_RAD = 0.35
 LEFT_BEHIND_TOLERANCE_M = 0.003
 
 # The additions beyond the thesis, off: no normal smoothing, no sub-pixel matching, the frame's normals in
-# the point-to-plane metric, no coarse phase, no removal of unconfirmed surfels.
+# the point-to-plane metric, no coarse phase, one ICP gate throughout, no removal of unconfirmed surfels.
 THESIS_METHOD = dict(normal_smoothing_px=0, subpixel_matching=False, model_normals=False, coarse_stride=1,
-                     confirm_count=0, confirm_merges=0)
+                     fine_max_distance_m=0.0, confirm_count=0, confirm_merges=0)
 
 
 def intrinsics(camera):

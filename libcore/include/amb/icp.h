@@ -66,6 +66,11 @@ typedef struct amb_icp_config {
     int32_t coarse_stride;        /* > 1: the first iterations match only every coarse_stride-th model point,
                                      until a step falls within 10 times the convergence thresholds; then all of
                                      them, to convergence (1: all points throughout) */
+    double fine_max_distance_m;   /* > 0: once a step falls within 10 times the convergence thresholds (where
+                                     the coarse phase ends), pairs farther apart than this are outliers, so
+                                     that surfaces beside the model that the first gate let in (a wrist
+                                     next to the hand) stop pulling once it is aligned; at most
+                                     max_distance_m (0: max_distance_m throughout) */
 } amb_icp_config;
 
 typedef struct amb_icp_result {

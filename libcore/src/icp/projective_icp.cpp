@@ -37,6 +37,9 @@ int ProjectiveIcp::check_config(const Config &c, ErrorText &why) {
         return why.fail(AMB_E_INVALID_ARGUMENT, "convergence thresholds %g rad, %g m must be >= 0",
                         c.converged_rotation_rad, c.converged_translation_m);
     if (c.min_inliers < 6) return why.fail(AMB_E_INVALID_ARGUMENT, "min_inliers %d must be >= 6", c.min_inliers);
+    if (!(c.fine_max_distance_m >= 0) || c.fine_max_distance_m > c.max_distance_m)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "fine_max_distance_m %g must be in [0, max_distance_m %g]",
+                        c.fine_max_distance_m, c.max_distance_m);
     if (c.coarse_stride < 0 || c.coarse_stride > 64)
         return why.fail(AMB_E_INVALID_ARGUMENT, "coarse_stride %d must be in [0, 64]", c.coarse_stride);
     if (!(c.min_inlier_fraction >= 0 && c.min_inlier_fraction <= 1))
@@ -70,11 +73,15 @@ int ProjectiveIcp::align(const amb_oriented_points &model, const DepthCloud &fra
     result = amb_icp_result{};
     transform_to_row_major(T_guess, result.T_cam_model);
     const float cos_max_angle = static_cast<float>(std::cos(config_.max_normal_angle_rad));
-    const float max_distance_sq = static_cast<float>(config_.max_distance_m * config_.max_distance_m);
+    float max_distance_sq = static_cast<float>(config_.max_distance_m * config_.max_distance_m);
+    const double fine_distance = config_.fine_max_distance_m > 0 ? config_.fine_max_distance_m : config_.max_distance_m;
     const Eigen::Vector3d model_centroid = centroid(model);
     const float *points = frame.points(), *normals = frame.normals();
     Matrix4 T = T_guess, previous_step = Matrix4::Identity();
     std::int32_t stride = config_.coarse_stride > 1 ? config_.coarse_stride : 1, visible = 0;
+    // The first phase: every stride-th model point, pairs up to max_distance_m apart; none when it would
+    // equal the second.
+    bool first_phase = stride > 1 || fine_distance < config_.max_distance_m;
     bool reassociate = true;
     for (std::int32_t iteration = 1; iteration <= config_.max_iterations; ++iteration) {
         const ModelPose pose{T.topLeftCorner<3, 3>().cast<float>(), T.topRightCorner<3, 1>().cast<float>()};
@@ -124,9 +131,14 @@ int ProjectiveIcp::align(const amb_oriented_points &model, const DepthCloud &fra
         // A step within kKeepMatchesScale times the thresholds moves the model by a fraction of a pixel: the matches
         // stay as they are, and only their projections follow the pose.
         reassociate = !small(step, kKeepMatchesScale);
-        if (stride > 1) {
-            // The coarse phase ends when its steps come within ten times the thresholds.
-            if (small(step, 10.0)) stride = 1, reassociate = true;
+        if (first_phase) {
+            // The first phase ends when its steps come within ten times the thresholds.
+            if (small(step, 10.0)) {
+                first_phase = false;
+                stride = 1;
+                max_distance_sq = static_cast<float>(fine_distance * fine_distance);
+                reassociate = true;
+            }
             continue;
         }
         // Converged when a step, or two successive steps together (the estimate alternating between two

@@ -241,6 +241,46 @@ TEST(ProjectiveIcp, RejectsAnOccluderByDistance) {
     EXPECT_GT(1000 * translation_error_m(RowMajor(result.T_cam_model).isometry(), truth), 1.0);
 }
 
+TEST(ProjectiveIcp, TheFineGateStopsASurfaceThatStayedBehindFromPulling) {
+    // The model holds a wrist beside the hand (as the hand's box may); the hand has turned by 17 degrees
+    // about the wrist's end, the last 2 since the frame before, and the wrist stayed where it was.
+    const Capsule wrist{{0.0, 0.075, 0.0}, {0.0, 0.14, 0.0}, 0.02};
+    const Eigen::Vector3d pivot(0.0, 0.06, 0.0), axis(1.0, 0.4, 0.0);
+    auto turn_about_pivot = [&](double angle_rad) {
+        Eigen::Isometry3d motion = pose(axis, angle_rad, Eigen::Vector3d::Zero());
+        motion.translation() = pivot - motion.linear() * pivot;
+        return motion;
+    };
+    const Eigen::Isometry3d motion = turn_about_pivot(0.3), previous = turn_about_pivot(0.265);
+    TrackingScenario s;
+    Scene first = s.scene, after = s.scene;
+    first.add(wrist);
+    after.add(Capsule{motion.inverse() * wrist.a, motion.inverse() * wrist.b, wrist.radius});
+    const amb_depth_image first_depth = first.render(kinect_camera(), s.T_start).depth_view();
+    ASSERT_EQ(amb_cloud_from_depth(s.cloud, &first_depth), AMB_OK);
+    s.model = model_from(s.cloud, s.T_start);
+    const Eigen::Isometry3d truth = s.moved(motion);
+    const Rendering r = after.render(kinect_camera(), truth);
+    auto error_after = [&](double fine_max_distance_m, double &mm, double &deg) {
+        amb_icp_config c = hand_icp_config();
+        c.fine_max_distance_m = fine_max_distance_m;
+        s.icp = make_icp(c);
+        amb_icp_result result;
+        ASSERT_EQ(s.align_with(r, s.moved(previous), result), AMB_OK);
+        const Eigen::Isometry3d got = RowMajor(result.T_cam_model).isometry();
+        mm = 1000 * translation_error_m(got, truth);
+        deg = rotation_error_deg(got, truth);
+    };
+    double wide_mm, wide_deg, fine_mm, fine_deg;
+    error_after(0.0, wide_mm, wide_deg);
+    error_after(0.005, fine_mm, fine_deg);
+    // With the 2 cm gate throughout, the wrist holds the hand back by about 2 degrees; with the 5 mm gate only
+    // its part within 5 mm of where the model puts it (near the pivot) still pulls.
+    EXPECT_GT(wide_deg, 1.5);
+    EXPECT_LT(fine_deg, wide_deg / 4);
+    EXPECT_LT(fine_mm, wide_mm / 1.5);
+}
+
 TEST(ProjectiveIcp, RejectsPairsWhoseNormalsDisagree) {
     // The hand, and a model of it whose palm (normals along the object's z axis) has normals tilted by
     // 60 degrees: with a 45-degree limit exactly those pairs are outliers.
@@ -304,6 +344,10 @@ TEST(ProjectiveIcp, RefusesBadConfigsAndArguments) {
     EXPECT_EQ(amb_icp_check_config(&c, why, sizeof why), AMB_E_INVALID_ARGUMENT);
     EXPECT_NE(std::string(why).find("max_normal_angle_rad"), std::string::npos);
     EXPECT_EQ(amb_icp_bytes_required(&c), 0u);
+    c = hand_icp_config();
+    c.fine_max_distance_m = 0.03;  // wider than max_distance_m
+    EXPECT_EQ(amb_icp_check_config(&c, why, sizeof why), AMB_E_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(why).find("fine_max_distance_m"), std::string::npos);
 
     TrackingScenario s;
     const double skewed[16] = {1, 0.2, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
