@@ -10,8 +10,10 @@
   The hand's box also holds the part of the wrist that the wrist joint turns (BERT's wrist cover): it enters
   the model and, left there, stays behind when a joint between it and the hand turns (BERT's wrist flexion
   and deviation), holding the tracked turn to about 0.77 of the true one. So, beyond the thesis, those joints
-  then turn each way, LEFT_BEHIND_ROUNDS times, and the surfels that stayed where they were leave the model
-  (hand_model_pipeline.remove_what_stays_behind).
+  then turn each way, LEFT_BEHIND_ROUNDS times, every frame counting per surfel whether it stayed where it
+  was or followed the hand, and the surfels shown staying leave the model
+  (hand_model_pipeline.remove_what_stays_behind); what is left of the wrist, hidden just behind its visible
+  surface, stops pulling once ICP's finer gate applies (the tracker's fine_max_distance_m).
 "truth": the simulator's pose of the hand with Kinect-like tracking noise (the precision of Table 4.1: about
   1 mm and 0.1-0.2 degrees per axis); the hand counts as tracked while at least half as much of it is in
   view as at the start (from the rendered hand mask, so occlusion counts).
