@@ -256,7 +256,8 @@ TEST(ProjectiveIcp, TheFineGateStopsASurfaceThatStayedBehindFromPulling) {
     Scene first = s.scene, after = s.scene;
     first.add(wrist);
     after.add(Capsule{motion.inverse() * wrist.a, motion.inverse() * wrist.b, wrist.radius});
-    const amb_depth_image first_depth = first.render(kinect_camera(), s.T_start).depth_view();
+    const Rendering first_view = first.render(kinect_camera(), s.T_start);
+    const amb_depth_image first_depth = first_view.depth_view();
     ASSERT_EQ(amb_cloud_from_depth(s.cloud, &first_depth), AMB_OK);
     s.model = model_from(s.cloud, s.T_start);
     const Eigen::Isometry3d truth = s.moved(motion);
