@@ -15,6 +15,8 @@ grid's error histograms (grid_errors.png, Fig. 4.14). Against the simulator's tr
                        names every joint identified with the other type
   pred_err_mm_*, rot_err_deg_*  over a 3D grid of targets reached by IK (Fig. 4.12): predicted hand pose
                        against the true one (Fig. 4.14)
+  grid_unreached_at_limits  the grid's targets IK did not reach whose nearest attempt rests on a joint limit:
+                       out of reach with the reference orientation (grid_errors.json names the joints)
   sim_time_s           simulated robot time spent identifying (the thesis: about 20 minutes for 9 joints)
 """
 import json
@@ -50,6 +52,7 @@ def measure(options):
         **joint_types(run.model, description),
         "grid_targets": run.grid["targets"],
         "grid_reached_by_ik": run.grid["reached"],
+        "grid_unreached_at_limits": sum(bool(u["at_limits"]) for u in run.grid["unreached"]),
         **grid_errors(run.grid),
         "sim_time_s": round(run.sim_time_s, 1),
         "urdf_accepted_by_check_urdf": check_urdf(run.paths["urdf"]),

@@ -25,13 +25,24 @@ def grid_targets(T_cam_hand_reference, spacing_m, steps):
 
 
 def solve(chain, target, lower, upper, start, rng):
-    """IK from the start readings, then from random readings within the limits."""
+    """IK from the start readings, then from random readings within the limits. Returns (readings,
+    converged): the first converged solution, or else the attempt that came nearest the target's position."""
+    nearest, nearest_error = None, np.inf
     for attempt in range(RESTARTS):
         initial = start if attempt == 0 else rng.uniform(lower, upper)
         readings, converged, _ = chain.inverse(target, lower, upper, initial, IK_OPTIONS)
         if converged:
-            return readings
-    return None
+            return readings, True
+        error = np.linalg.norm(chain.forward(readings)[:3, 3] - target[:3, 3])
+        if error < nearest_error:
+            nearest, nearest_error = readings, error
+    return nearest, False
+
+
+def joints_at_limits(description, readings, lower, upper, tolerance_rad=1e-6):
+    """The joints (not held still) whose readings rest on a limit."""
+    return [joint.name for i, joint in enumerate(description.joints)
+            if lower[i] < upper[i] and min(readings[i] - lower[i], upper[i] - readings[i]) < tolerance_rad]
 
 
 def rotation_vector(R):
@@ -43,8 +54,10 @@ def rotation_vector(R):
 
 
 def run_grid(world, model, T_hand_tracked, spacing_m=0.08, steps=3, margin_rad=0.1, seed=0):
-    """Moves the arm through the grid (the neck held still); returns the per-target errors. T_hand_tracked:
-    the model's hand frame (the tracker's) in the simulated hand body's frame, to read the truth in it."""
+    """Moves the arm through the grid (the neck held still); returns the per-target errors and, per target
+    IK did not reach, its offset from the reference and the joints its nearest attempt left on a limit.
+    T_hand_tracked: the model's hand frame (the tracker's) in the simulated hand body's frame, to read the
+    truth in it."""
     chain = model.chain()
     lower, upper = model.limits_in_robot_order()
     lower, upper = lower + margin_rad, upper - margin_rad
@@ -52,11 +65,15 @@ def run_grid(world, model, T_hand_tracked, spacing_m=0.08, steps=3, margin_rad=0
     neck = [i for i, j in enumerate(world.description.joints) if j.group == "neck"]
     lower[neck] = upper[neck] = start[neck]
     rng = np.random.default_rng(seed)
-    results = {"targets": 0, "reached": 0, "translation_m": [], "rotation_rad": []}
+    results = {"targets": 0, "reached": 0, "translation_m": [], "rotation_rad": [], "unreached": []}
     for target in grid_targets(model.T_cam_hand_reference, spacing_m, steps):
         results["targets"] += 1
-        readings = solve(chain, target, lower, upper, start, rng)
-        if readings is None:
+        readings, converged = solve(chain, target, lower, upper, start, rng)
+        if not converged:
+            # Out of reach within the limits when the nearest attempt rests on one; else IK's failure.
+            offset = target[:3, 3] - model.T_cam_hand_reference[:3, 3]
+            results["unreached"].append({"offset_m": offset.round(4).tolist(),
+                                         "at_limits": joints_at_limits(world.description, readings, lower, upper)})
             continue
         results["reached"] += 1
         world.command(readings)
