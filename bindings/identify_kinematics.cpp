@@ -67,10 +67,11 @@ public:
     }
 
     // Returns (targets, max_speeds) when a move starts, else None.
-    ::py::object observe(double time_s, ::py::object T_cam_hand, const Array &readings, bool settled) {
+    ::py::object observe(double time_s, ::py::object T_cam_hand, const Array &readings, bool settled, bool converged) {
         amb::host::HandObservation hand;
         hand.time_s = time_s;
         hand.visible = !T_cam_hand.is_none();
+        hand.converged = hand.visible && converged;
         if (hand.visible) {
             hand.T_cam_hand = transform_in(T_cam_hand.cast<Array>(), "T_cam_hand");
         }
@@ -134,8 +135,9 @@ void bind_identify_kinematics(::py::module_ &m) {
         .def(::py::init<const std::string &, const std::vector<::py::dict> &, const Array &, const ::py::dict &>(),
              ::py::arg("robot"), ::py::arg("joints"), ::py::arg("initial_readings"), ::py::arg("settings") = ::py::dict())
         .def("observe", &PyIdentifyKinematics::observe, ::py::arg("time_s"), ::py::arg("T_cam_hand"),
-             ::py::arg("readings"), ::py::arg("settled"),
-             "one camera frame (T_cam_hand None: not tracked); returns (targets, max_speeds) or None")
+             ::py::arg("readings"), ::py::arg("settled"), ::py::arg("converged") = true,
+             "one camera frame (T_cam_hand None: not tracked; converged False: tracked by an alignment that did "
+             "not converge, not measured with); returns (targets, max_speeds) or None")
         .def_property_readonly("progress", &PyIdentifyKinematics::progress)
         .def_property_readonly("error", &PyIdentifyKinematics::error)
         .def("home_command", &PyIdentifyKinematics::home_command)

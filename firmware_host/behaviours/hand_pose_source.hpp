@@ -11,6 +11,7 @@ namespace amb::host {
 struct HandObservation {
     double time_s = 0.0;                 // the frame's time on the robot's clock
     bool visible = false;                // false: the tracker has lost the hand in this frame
+    bool converged = false;              // visible, and the tracker's alignment converged: a pose to measure with
     std::array<double, 16> T_cam_hand{}; // row-major, when visible
 };
 

@@ -122,6 +122,7 @@ Status HandTracker::track(const Frame &frame, HandObservation &observation) {
     last_alignment_ = result;
     observation.time_s = frame.time_s;
     observation.visible = status != AMB_E_LOST;
+    observation.converged = status == AMB_OK;
     if (observation.visible) T_cam_model_ = amb::transform_from_row_major(result.T_cam_model);
     amb::transform_to_row_major(T_cam_model_ * T_model_hand_, observation.T_cam_hand.data());
     return Status::ok();

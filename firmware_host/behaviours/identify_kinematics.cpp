@@ -106,7 +106,7 @@ bool IdentifyKinematics::observe(const HandObservation &hand, const std::vector<
     }
 
     if (phase_ == Phase::reference) {
-        if (!hand.visible) {
+        if (!hand.converged) {
             if (++lost_frames_ > config_.max_lost_frames) fail("the hand is not tracked at the initial pose");
             return false;
         }
@@ -119,7 +119,8 @@ bool IdentifyKinematics::observe(const HandObservation &hand, const std::vector<
     }
 
     const double reading = readings[joint_];
-    if (hand.visible) {
+    // Only converged alignments are measured with: those just before the tracker loses the hand are not.
+    if (hand.converged) {
         if (amb_axis_fit_add(fit_, hand.T_cam_hand.data(), reading) != AMB_OK) {
             fail(config_.joints[joint_].name + ": " + amb_axis_fit_last_error(fit_));
             return false;

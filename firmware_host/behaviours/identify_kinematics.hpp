@@ -5,10 +5,10 @@
 //   1. averages the hand's pose over a few frames: the hand frame at the reference pose;
 //   2. for each joint in the robot's order (the neck's, then the arm's) sweeps it slowly up from its initial
 //      reading, down past it and back, every other joint still; a direction stops early where the tracker
-//      loses the hand. Every tracked pose with the joint's reading goes into libcore's least-squares axis
-//      fit; the axis is oriented so that the measured motion follows the readings (Sec. 5.1.5: the measured
-//      angle may come out negative), and a sweep whose measured motion per reading is not 1 within
-//      max_gain_error, or that covered too little, is redone;
+//      loses the hand. Every pose of a converged alignment, with the joint's reading, goes into libcore's
+//      least-squares axis fit; the axis is oriented so that the measured motion follows the readings
+//      (Sec. 5.1.5: the measured angle may come out negative), and a sweep whose measured motion per
+//      reading is not 1 within max_gain_error, or that covered too little, is redone;
 //   3. assembles the zero-reference model: the camera moves with the neck, so the neck's joints enter the
 //      chain first and in reverse (camera, tilt, pan, torso, shoulder ...), each with the axis the camera
 //      saw the hand turn about; the arm's joints follow in order.

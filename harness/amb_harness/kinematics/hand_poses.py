@@ -42,6 +42,7 @@ class TrackedHand:
         tracker is deterministic, so seed is unused."""
         del seed
         self.world = world
+        self.converged = False
         rect, frames = record_wrist_turn(world, world.description)
         self.tracker, poses = build_from_recording(world.description.camera, rect, frames)
         lost = sum(pose is None for pose in poses)
@@ -59,16 +60,18 @@ class TrackedHand:
         self.T_hand_tracked = np.linalg.inv(frames[0].T_cam_hand) @ self.tracker.T_model_hand
 
     def observe(self):
-        """The hand's pose in the current frame (4x4, the tracker's hand frame), or None when it is lost."""
+        """The hand's pose in the current frame (4x4, the tracker's hand frame), or None when it is lost;
+        converged then says whether the alignment converged."""
         frame = self.world.capture()
-        if not self.tracker.track(frame.depth_mm, frame.rgb, frame.time):
-            return None
-        return self.tracker.T_cam_hand
+        tracked = self.tracker.track(frame.depth_mm, frame.rgb, frame.time)
+        self.converged = tracked and self.tracker.last_alignment["converged"]
+        return self.tracker.T_cam_hand if tracked else None
 
 
 class NoisyTruthHand:
     DESCRIPTION = "ground-truth pose + Kinect-like noise (Table 4.1)"
     T_hand_tracked = np.eye(4)  # its poses are the simulated hand body's
+    converged = True            # every pose it gives is one to measure with
 
     def __init__(self, world, seed):
         self.world = world

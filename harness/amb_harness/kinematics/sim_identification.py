@@ -35,7 +35,9 @@ def identify(world, hand, settings, max_sim_time_s, joint_names=None):
         if world.time - start > max_sim_time_s:
             raise RuntimeError(f"IdentifyKinematics: not done within {max_sim_time_s} s of simulated time")
         world.advance(FRAME_S)
-        command = behaviour.observe(world.time, hand.observe(), world.measured_positions()[swept], world.is_settled())
+        pose = hand.observe()
+        command = behaviour.observe(world.time, pose, world.measured_positions()[swept], world.is_settled(),
+                                    hand.converged)
         if command is not None:
             send(*command)
     elapsed = world.time - start

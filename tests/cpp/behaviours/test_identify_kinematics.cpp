@@ -154,6 +154,7 @@ public:
         const Vec3 p = truth.topRightCorner<3, 1>();
         o.time_s = robot_.time;
         o.visible = p.z() > 0.4 && std::fabs(p.x() / p.z()) < 0.55 && std::fabs(p.y() / p.z()) < 0.42;
+        o.converged = o.visible;
         std::normal_distribution<double> n;
         const Vec3 w(n(rng_), n(rng_), n(rng_));
         Mat4 measured = truth;
