@@ -3,7 +3,8 @@
 //
 // Keyword options override hand_tracker_defaults(): phi_model_deg, d_max_m, confirm_count, confirm_merges,
 // capacity, max_depth_step_m, erosion_radius_px, normal_smoothing_px, subpixel_matching, model_normals,
-// coarse_stride, fine_max_distance_m, max_distance_m, max_normal_angle_deg, rect_padding_px, near_quantile, near_margin_m.
+// coarse_stride, fine_max_distance_m, max_distance_m, max_normal_angle_deg, rect_padding_px, near_quantile,
+// near_margin_m.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>

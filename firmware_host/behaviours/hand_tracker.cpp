@@ -47,8 +47,8 @@ HandTrackerConfig hand_tracker_defaults(const amb_intrinsics &camera, double min
     c.icp.subpixel_matching = 1;
     c.icp.model_normals = 1;
     c.icp.coarse_stride = 4;
-    // Once aligned, the wrist beside the hand (which the hand's box also holds) stops pulling: the wrist's
-    // flexion and deviation are tracked to 0.1% (amb eval kinematics); amb eval tracking is unchanged.
+    // Once aligned, the wrist beside the hand (which the hand's box also holds) stops pulling on the wrist's
+    // flexion and deviation (tests/python/kinematics/test_tracked_wrist.py, amb eval kinematics).
     c.icp.fine_max_distance_m = 0.005;
     c.surfels.capacity = 65536;
     c.surfels.max_points = pixels;

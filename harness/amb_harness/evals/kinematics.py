@@ -3,8 +3,8 @@
 IdentifyKinematics (the onboard behaviour) sweeps every joint of the simulated robot while the hand is
 tracked (--hand-poses tracker, the default: the project's HandTracker; --hand-poses truth: the simulator's
 pose with Kinect-like noise; see kinematics/hand_poses.py), fits each axis and writes the zero-reference
-model, its DH table and a URDF into build/results/kinematics/, with the model drawn over the camera's image (model_axes.png, Fig. 4.10) and the
-grid's error histograms (grid_errors.png, Fig. 4.14). Against the simulator's truth:
+model, its DH table and a URDF into build/results/kinematics/, with the model drawn over the camera's image
+(model_axes.png, Fig. 4.10) and the grid's error histograms (grid_errors.png, Fig. 4.14). Against the simulator's truth:
   axis_dir_err_deg_*   angle between each identified axis and the true one at the reference pose
   axis_pos_err_mm_*    distance of the identified axis point (the one nearest the hand) from the true axis,
                        over the revolute joints (a prismatic joint's axis has a direction only)

@@ -3,8 +3,8 @@
 IdentifyKinematics sweeps every joint with the quick sweeps of kinematics/sim_run.py (the eval's, faster)
 while the hand is tracked; the hand's poses are the simulator's with Kinect-like noise (hand_poses
 "truth"): at the quick sweeps' speed the project's tracker does not yet keep up (it under-reads the neck's
-tilt), so it is measured by amb eval kinematics, at the eval's speed. The model it finds is drawn with its axes in camera space over the camera's image
-(Fig. 4.10), and the errors of its predictions over a 3x3x3 grid of targets reached by IK are histogrammed
+tilt), so it is measured by amb eval kinematics, at the eval's speed. The model it finds is drawn with its
+axes in camera space over the camera's image (Fig. 4.10), and the errors of its predictions over a 3x3x3 grid of targets reached by IK are histogrammed
 per axis (Fig. 4.14). The drawing is kinematics/figures.py's, which amb eval kinematics uses too.
 """
 import tempfile

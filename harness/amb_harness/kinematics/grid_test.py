@@ -30,12 +30,11 @@ def solve(chain, target, lower, upper, start, rng):
     nearest, nearest_error = None, np.inf
     for attempt in range(RESTARTS):
         initial = start if attempt == 0 else rng.uniform(lower, upper)
-        readings, converged, _ = chain.inverse(target, lower, upper, initial, IK_OPTIONS)
+        readings, converged, result = chain.inverse(target, lower, upper, initial, IK_OPTIONS)
         if converged:
             return readings, True
-        error = np.linalg.norm(chain.forward(readings)[:3, 3] - target[:3, 3])
-        if error < nearest_error:
-            nearest, nearest_error = readings, error
+        if result.position_error_m < nearest_error:
+            nearest, nearest_error = readings, result.position_error_m
     return nearest, False
 
 

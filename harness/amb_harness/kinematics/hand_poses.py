@@ -9,7 +9,7 @@
   simulated hand: T_hand_tracked, from the truth of the first frame, used only to compare with the truth.
   The hand's box also holds the part of the wrist that the wrist joint turns (BERT's wrist cover): it enters
   the model and, left there, stays behind when a joint between it and the hand turns (BERT's wrist flexion
-  and deviation), holding the tracked turn to about 0.77 of the true one. So, beyond the thesis, those joints
+  and deviation), holding the tracked turn short of the true one. So, beyond the thesis, those joints
   then turn each way, LEFT_BEHIND_ROUNDS times, every frame counting per surfel whether it stayed where it
   was or followed the hand, and the surfels shown staying leave the model
   (hand_model_pipeline.remove_what_stays_behind); what is left of the wrist, hidden just behind its visible

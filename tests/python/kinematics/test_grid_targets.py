@@ -13,16 +13,6 @@ LOWER, UPPER = np.array([-2.0, -2.0]), np.array([2.0, 0.0])  # the elbow bends o
 ARM = SimpleNamespace(joints=[SimpleNamespace(name="shoulder"), SimpleNamespace(name="elbow")])
 
 
-def planar_arm():
-    """Two hinges about z: 0.3 m to the elbow, 0.25 m on to the hand."""
-    chain = amb_core.Chain(2)
-    hand = np.eye(4)
-    hand[:3, 3] = [0.55, 0, 0]
-    chain.set([amb_core.Joint("revolute", 0, np.array([0, 0, 1.0]), np.zeros(3)),
-               amb_core.Joint("revolute", 1, np.array([0, 0, 1.0]), np.array([0.3, 0, 0]))], hand)
-    return chain
-
-
 def target_at(x, y, angle):
     T = np.eye(4)
     T[:2, :2] = [[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]]
@@ -30,8 +20,8 @@ def target_at(x, y, angle):
     return T
 
 
-def test_a_target_within_reach_is_solved():
-    chain = planar_arm()
+def test_a_target_within_reach_is_solved(planar_chain):
+    chain = planar_chain
     target = chain.forward(np.array([0.4, -0.7]))
     readings, converged = solve(chain, target, LOWER, UPPER, np.zeros(2), np.random.default_rng(0))
     assert converged
@@ -39,8 +29,8 @@ def test_a_target_within_reach_is_solved():
     assert joints_at_limits(ARM, readings, LOWER, UPPER) == []
 
 
-def test_a_target_out_of_reach_names_the_joint_on_its_limit():
-    chain = planar_arm()
+def test_a_target_out_of_reach_names_the_joint_on_its_limit(planar_chain):
+    chain = planar_chain
     readings, converged = solve(chain, target_at(0.7, 0.0, 0.0), LOWER, UPPER, np.array([0.1, -0.5]),
                                 np.random.default_rng(0))
     assert not converged

@@ -56,17 +56,8 @@ def test_axis_fit_of_a_noisy_sweep():
     assert 0 < estimate.direction_sigma_rad < np.radians(0.5)
 
 
-def planar_chain():
-    chain = amb_core.Chain(2)
-    hand = np.eye(4)
-    hand[:3, 3] = [0.55, 0, 0]
-    chain.set([amb_core.Joint("revolute", 0, np.array([0, 0, 1.0]), np.zeros(3)),
-               amb_core.Joint("revolute", 1, np.array([0, 0, 1.0]), np.array([0.3, 0, 0]))], hand)
-    return chain
-
-
-def test_forward_inverse_and_dh():
-    chain = planar_chain()
+def test_forward_inverse_and_dh(planar_chain):
+    chain = planar_chain
     q1, q2 = 0.4, -0.7
     T = chain.forward(np.array([q1, q2]))
     expected = [0.3 * np.cos(q1) + 0.25 * np.cos(q1 + q2), 0.3 * np.sin(q1) + 0.25 * np.sin(q1 + q2), 0]

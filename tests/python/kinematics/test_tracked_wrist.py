@@ -1,7 +1,7 @@
 """The project's tracker on BERT's wrist, against the simulator's truth: with the hand model built by the
 wrist turn and cleared of the wrist cover (kinematics/hand_poses.TrackedHand), the turns of the wrist's
-flexion and deviation are tracked at their true size and about their true axis. Left in the model, the
-cover held them to 0.97-0.98 of the truth, and to 0.77 before any of it was removed."""
+flexion and deviation are tracked at their true size and about their true axis (the cover, left in the
+model, holds them short of the truth)."""
 import numpy as np
 import pytest
 
