@@ -114,11 +114,9 @@ public:
         return merged;
     }
     void merge() { check_host(tracker_->merge()); }
-    void observe_left_behind(const DepthArray &depth, const DoubleArray &T_cam_before, double tolerance_m) {
-        const host::Frame frame = frame_of(depth, ::py::none(), 0.0);
-        const auto before = transform_in(T_cam_before, "T_cam_before");
-        check_host(tracker_->observe_left_behind(
-            frame, Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(before.data()), tolerance_m));
+    void mark_places() { check_host(tracker_->mark_places()); }
+    void observe_left_behind(const DepthArray &depth, double tolerance_m) {
+        check_host(tracker_->observe_left_behind(frame_of(depth, ::py::none(), 0.0), tolerance_m));
     }
     int remove_left_behind() {
         int removed = 0;
@@ -187,9 +185,10 @@ void bind_hand_tracker(::py::module_ &m) {
              ::py::arg("time_s") = 0.0, "aligns the model with the frame; False when the hand is lost")
         .def("merge_if_turned", &PyHandTracker::merge_if_turned, "merges once the model turned by phi_model")
         .def("merge", &PyHandTracker::merge, "merges the last aligned frame now")
-        .def("observe_left_behind", &PyHandTracker::observe_left_behind, ::py::arg("depth_mm"), ::py::arg("T_cam_before"),
-             ::py::arg("tolerance_m") = 0.003,
-             "counts the frame just tracked as showing, per surfel, that it stayed where it was at T_cam_before or followed the hand")
+        .def("mark_places", &PyHandTracker::mark_places,
+             "each surfel's place becomes where the current pose puts it (it was where it was seen when made)")
+        .def("observe_left_behind", &PyHandTracker::observe_left_behind, ::py::arg("depth_mm"), ::py::arg("tolerance_m") = 0.003,
+             "counts the frame just tracked as showing, per surfel, that it stayed at its place or followed the hand")
         .def("remove_left_behind", &PyHandTracker::remove_left_behind,
              "removes the surfels the observed frames showed staying behind, clears the counts; returns how many")
         .def_property("T_cam_model", [](PyHandTracker &t) { return eigen_transform_out(t.tracker().T_cam_model()); },

@@ -52,8 +52,8 @@ std::size_t checked_bytes(int (*check)(const Config *, char *, size_t), size_t (
 
 class PyAxisFit {
 public:
-    PyAxisFit(int max_poses, double min_rotation_rad)
-        : config_{max_poses, min_rotation_rad},
+    PyAxisFit(int max_poses, double min_rotation_rad, bool angles_from_readings)
+        : config_{max_poses, min_rotation_rad, angles_from_readings ? 1 : 0},
           memory_(checked_bytes(amb_axis_fit_check_config, amb_axis_fit_bytes_required, config_)) {
         check(amb_axis_fit_init(memory_.data(), memory_.size(), &config_, &fit_), "amb_axis_fit_init");
     }
@@ -233,7 +233,8 @@ void bind_kinematics(::py::module_ &m) {
         .def_readonly("pitch_m_per_rad", &amb_axis_estimate::pitch_m_per_rad);
 
     ::py::class_<PyAxisFit>(m, "AxisFit", "a joint's axis from every tracked hand pose of a sweep")
-        .def(::py::init<int, double>(), ::py::arg("max_poses"), ::py::arg("min_rotation_rad"))
+        .def(::py::init<int, double, bool>(), ::py::arg("max_poses"), ::py::arg("min_rotation_rad"),
+             ::py::arg("angles_from_readings") = false)
         .def("reset", &PyAxisFit::reset)
         .def("add", &PyAxisFit::add, ::py::arg("T_cam_hand"), ::py::arg("reading"))
         .def_property_readonly("count", &PyAxisFit::count)

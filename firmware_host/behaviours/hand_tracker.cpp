@@ -150,14 +150,22 @@ Status HandTracker::merge() {
     return Status::ok();
 }
 
-Status HandTracker::observe_left_behind(const Frame &frame, const Eigen::Matrix4d &T_cam_before, double tolerance_m) {
+Status HandTracker::mark_places() {
+    if (!started_) return Status::error(Status::Code::invalid_argument, "mark_places before start");
+    double now[16];
+    amb::transform_to_row_major(T_cam_model_, now);
+    const int status = amb_surfel_model_mark_places(model_.handle, now);
+    if (status != AMB_OK) return libcore_failure("surfel model", status, amb_surfel_model_last_error(model_.handle));
+    return Status::ok();
+}
+
+Status HandTracker::observe_left_behind(const Frame &frame, double tolerance_m) {
     if (!started_) return Status::error(Status::Code::invalid_argument, "observe_left_behind before start");
     if (!frame.depth_mm) return Status::error(Status::Code::invalid_argument, "the frame has no depth image");
     const amb_depth_image depth{frame.depth_mm, frame.width, frame.height, frame.width};
-    double before[16], now[16];
-    amb::transform_to_row_major(T_cam_before, before);
+    double now[16];
     amb::transform_to_row_major(T_cam_model_, now);
-    const int status = amb_surfel_model_observe_left_behind(model_.handle, &depth, before, now, tolerance_m);
+    const int status = amb_surfel_model_observe_left_behind(model_.handle, &depth, now, tolerance_m);
     if (status != AMB_OK) return libcore_failure("surfel model", status, amb_surfel_model_last_error(model_.handle));
     return Status::ok();
 }

@@ -44,11 +44,14 @@ public:
     Status merge_if_turned(bool &merged);
     // Merges the last aligned cloud now.
     Status merge();
-    // While a joint between the hand and part of its box turns from where the model was at T_cam_before:
-    // observe_left_behind() counts the frame just tracked as evidence per surfel, and remove_left_behind()
-    // then removes the surfels that stayed behind (libcore's amb_surfel_model_observe_left_behind and
-    // amb_surfel_model_remove_left_behind).
-    Status observe_left_behind(const Frame &frame, const Eigen::Matrix4d &T_cam_before, double tolerance_m);
+    // What stays behind while the hand moves: observe_left_behind() counts the frame just tracked as
+    // evidence per surfel (stayed at its place, or followed the hand), and remove_left_behind() then removes
+    // the surfels that stayed behind. A surfel's place is where it was seen when made, or where
+    // mark_places() put it at the current pose (before a joint between the hand and part of its box turns).
+    // libcore's amb_surfel_model_mark_places, amb_surfel_model_observe_left_behind and
+    // amb_surfel_model_remove_left_behind.
+    Status mark_places();
+    Status observe_left_behind(const Frame &frame, double tolerance_m);
     Status remove_left_behind(int &removed);
 
     amb_surfel_model *model() { return model_.handle; }

@@ -54,7 +54,7 @@ Status IdentifyKinematics::make(const IdentifyKinematicsConfig &config, const st
     std::unique_ptr<IdentifyKinematics> made(new IdentifyKinematics());
     made->config_ = config;
     made->initial_ = initial_readings;
-    const amb_axis_fit_config fit_config{config.max_poses_per_sweep, config.min_rotation_rad};
+    const amb_axis_fit_config fit_config{config.max_poses_per_sweep, config.min_rotation_rad, 1};
     char why[AMB_ERROR_TEXT_BYTES];
     if (amb_axis_fit_check_config(&fit_config, why, sizeof why) != AMB_OK) return invalid(std::string("axis fit: ") + why);
     const std::size_t bytes = amb_axis_fit_bytes_required(&fit_config);

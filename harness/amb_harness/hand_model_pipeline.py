@@ -124,22 +124,25 @@ def remove_what_stays_behind(world, description, tracker, speed_deg_s=30.0):
     for joint in joints_after_wrist(description):
         start = world.measured_positions()
         up, down = turns_within_limits(description.joints[joint], start[joint], DISTAL_TURN_RAD)
-        before = tracker.T_cam_model
+        tracker.mark_places()
         for turn in (up, down, 0.0):
             for _ in joint_motion(world, description, joint, start, turn, np.radians(speed_deg_s)):
                 frame = world.capture()
                 frames += 1
                 if tracker.track(frame.depth_mm, frame.rgb, frame.time):
-                    tracker.observe_left_behind(frame.depth_mm, before, LEFT_BEHIND_TOLERANCE_M)
+                    tracker.observe_left_behind(frame.depth_mm, LEFT_BEHIND_TOLERANCE_M)
                 else:
                     lost += 1
         removed += tracker.remove_left_behind()
     return frames, lost, removed
 
 
-def build_from_recording(camera, rect, frames, **options):
+def build_from_recording(camera, rect, frames, remove_left_behind=True, **options):
     """Builds the model from recorded frames; returns the tracker (its model and final pose) and the
-    tracked T_cam_model of every frame (None where lost)."""
+    tracked T_cam_model of every frame (None where lost). Beyond the thesis (remove_left_behind), every
+    tracked frame also counts, per surfel, whether it stayed where it was seen when made (what the hand's
+    box held beside the hand that the wrist joint does not turn) or followed the hand, and the surfels shown
+    staying go at the end."""
     tracker = make_tracker(camera, **options)
     tracker.start(frames[0].depth_mm, frames[0].rgb, rect)
     poses = [tracker.T_cam_model]
@@ -147,7 +150,11 @@ def build_from_recording(camera, rect, frames, **options):
         tracked = tracker.track(frame.depth_mm, frame.rgb, frame.time_s)
         poses.append(tracker.T_cam_model if tracked else None)
         if tracked:
+            if remove_left_behind:
+                tracker.observe_left_behind(frame.depth_mm, LEFT_BEHIND_TOLERANCE_M)
             tracker.merge_if_turned()
+    if remove_left_behind:
+        tracker.remove_left_behind()
     return tracker, poses
 
 

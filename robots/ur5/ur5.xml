@@ -68,6 +68,6 @@
   <keyframe>
     <!-- The default start pose (true angles, joint order): the hand in view, near the image centre, palm
          towards the Kinect, about 0.65 m away. -->
-    <key name="start" qpos="-0.66 -0.84 1.16 2.47 -1.72 2.01"/>
+    <key name="start" qpos="-0.864 -1.012 1.749 2.057 -1.528 2.08"/>
   </keyframe>
 </mujoco>

@@ -74,6 +74,9 @@ typedef struct amb_axis_fit amb_axis_fit;
 typedef struct amb_axis_fit_config {
     int32_t max_poses;       /* capacity; one more is AMB_E_CAPACITY */
     double min_rotation_rad; /* a sweep whose hand turns less than this is a prismatic joint */
+    /* 1: the readings are the joint's angles (calibrated encoders), and a revolute axis is refined against
+     * every pose with those angles (see axis_fit.hpp); 0: the tracked rotations alone give the angles. */
+    int32_t angles_from_readings;
 } amb_axis_fit_config;
 
 typedef struct amb_axis_estimate {

@@ -58,18 +58,21 @@ int amb_surfel_model_start(amb_surfel_model *model, const amb_cloud *cloud, cons
 /* Merges an aligned cloud by the rules above. On AMB_E_CAPACITY the model is unchanged. stats may be NULL. */
 int amb_surfel_model_merge(amb_surfel_model *model, const amb_cloud *cloud, const double T_cam_model[16],
                            amb_surfel_merge_stats *stats);
-/* Surfels that stay behind while the hand moves, in two steps. The model was at T_cam_before when a joint
- * between the hand and a part of the hand's box (a wrist cover) began to turn; depth is a frame taken during
- * the turn, in which the model is tracked at T_cam_now. observe counts, per surfel facing the camera in both
- * poses, the frame as showing it stayed (a surface within tolerance_m of its depth where it was, none within
- * 2 tolerance_m where the model now puts it) or followed (the reverse). remove then removes the surfels
- * with at least 2 frames showing they stayed and more than twice as many as showing they followed, and
- * clears the counts (as start does); removed (may be NULL): how many went. */
-int amb_surfel_model_observe_left_behind(amb_surfel_model *model, const amb_depth_image *depth,
-                                         const double T_cam_before[16], const double T_cam_now[16], double tolerance_m);
+/* Surfels that stay behind while the hand moves (a wrist cover, a housing, the background in the hand's box),
+ * in two steps. Each surfel has a place in the camera frame: where it was seen when it was made, or where
+ * mark_places last put it (the model at T_cam_model, e.g. before a joint between the hand and a wrist cover
+ * turns; the counts clear). depth is a frame in which the model is tracked at T_cam_now: observe counts, per
+ * surfel facing the camera at its place and now, the frame as showing it stayed (a surface within
+ * tolerance_m of its depth at its place, none within 2 tolerance_m where the model now puts it) or followed
+ * (the reverse). remove then removes the surfels with at least 2 frames showing they stayed and more than
+ * twice as many as showing they followed, and clears the counts; removed (may be NULL): how many went. */
+int amb_surfel_model_mark_places(amb_surfel_model *model, const double T_cam_model[16]);
+int amb_surfel_model_observe_left_behind(amb_surfel_model *model, const amb_depth_image *depth, const double T_cam_now[16],
+                                         double tolerance_m);
 int amb_surfel_model_remove_left_behind(amb_surfel_model *model, int32_t *removed);
 /* Replaces the model with count surfels given as arrays (e.g. read from a file); colours and
- * confirmations may be NULL (zero colour, one confirmation). Normals must be unit vectors. */
+ * confirmations may be NULL (zero colour, one confirmation). Normals must be unit vectors. The surfels' places
+ * are where the identity pose puts them (see mark_places). */
 int amb_surfel_model_set(amb_surfel_model *model, int32_t count, const float *positions, const float *normals,
                          const float *radii, const uint8_t *colours, const int32_t *confirmations);
 

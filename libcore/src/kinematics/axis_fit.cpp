@@ -11,15 +11,19 @@ int AxisFit::check_config(const Config &c, ErrorText &why) {
     if (c.max_poses < 3) return why.fail(AMB_E_INVALID_ARGUMENT, "max_poses %d must be >= 3", c.max_poses);
     if (!(c.min_rotation_rad >= 0.0) || !std::isfinite(c.min_rotation_rad))
         return why.fail(AMB_E_INVALID_ARGUMENT, "min_rotation_rad %g must be finite and >= 0", c.min_rotation_rad);
+    if (c.angles_from_readings != 0 && c.angles_from_readings != 1)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "angles_from_readings %d must be 0 or 1", c.angles_from_readings);
     return AMB_OK;
 }
 
 void AxisFit::lay_out(MemoryLayout &layout, const Config &c, AxisFit *self) {
     Sample *samples = layout.take<Sample>(static_cast<std::size_t>(c.max_poses));
     double *motion = layout.take<double>(static_cast<std::size_t>(c.max_poses));
+    double *residual = layout.take<double>(static_cast<std::size_t>(c.max_poses));
     if (self) {
         self->samples_ = samples;
         self->motion_ = motion;
+        self->residual_ = residual;
     }
 }
 
@@ -141,6 +145,118 @@ void AxisFit::solve_revolute(const Vec3 &reference, amb_axis_estimate &estimate)
         spread += da * da;
     }
     estimate.pitch_m_per_rad = spread > 0.0 ? cross / spread : 0.0;
+    if (config_.angles_from_readings) refine_by_readings(reference, estimate);
+}
+
+namespace {
+
+// The refinement's unknowns, as offsets from its start: the direction u0 + a e1 + b e2 (normalised), the
+// point c0 + c e1 + d e2, the hand's pose at the first reading exp([r]x) R_0 and t_0 + s.
+using Params = Eigen::Matrix<double, 10, 1>;
+using Residual = Vec6;
+// Weight of rotation against translation: a rotation error of 1 rad counts as 5 cm (a hand's half size).
+constexpr double kRotationLever_m = 0.05;
+constexpr int kMaxIterations = 20;
+
+struct ReadingsScrew {
+    Vec3 u0, c0, e1, e2, t0;
+    Mat3 r0;
+
+    Vec3 direction(const Params &x) const { return (u0 + x(0) * e1 + x(1) * e2).normalized(); }
+    Vec3 point(const Params &x) const { return c0 + x(2) * e1 + x(3) * e2; }
+    // The tracked pose (r, t) at phi less the one the screw predicts.
+    Residual residual(const Params &x, const Mat3 &r, const Vec3 &t, double phi) const {
+        const Vec3 c = point(x);
+        const Mat3 turn = rotation_about(direction(x), phi);
+        const Mat3 start = rotation_about_vector(x.segment<3>(4)) * r0;
+        Residual e;
+        e.head<3>() = t - (turn * (t0 + x.segment<3>(7) - c) + c);
+        e.tail<3>() = kRotationLever_m * rotation_log(r * (turn * start).transpose());
+        return e;
+    }
+    // d residual / d x by central differences.
+    Eigen::Matrix<double, 6, 10> jacobian(const Params &x, const Mat3 &r, const Vec3 &t, double phi) const {
+        constexpr double h = 1e-7;
+        Eigen::Matrix<double, 6, 10> j;
+        for (int i = 0; i < 10; ++i) {
+            Params step = Params::Zero();
+            step(i) = h;
+            j.col(i) = (residual(x + step, r, t, phi) - residual(x - step, r, t, phi)) / (2.0 * h);
+        }
+        return j;
+    }
+    static Mat3 rotation_about_vector(const Vec3 &v) {
+        const double angle = v.norm();
+        return angle > 0.0 ? rotation_about(v / angle, angle) : Mat3::Identity();
+    }
+};
+
+}  // namespace
+
+void AxisFit::refine_by_readings(const Vec3 &reference, amb_axis_estimate &estimate) const {
+    ReadingsScrew screw;
+    screw.u0 = load_vec3(estimate.joint.direction);
+    screw.c0 = load_vec3(estimate.joint.point);
+    screw.e1 = screw.u0.unitOrthogonal();
+    screw.e2 = screw.u0.cross(screw.e1);
+    screw.r0 = rotation(0);
+    screw.t0 = translation(0);
+    const double first = samples_[0].reading;
+    auto residual = [&](const Params &x, std::int32_t k) {
+        return screw.residual(x, rotation(k), translation(k), samples_[k].reading - first);
+    };
+    // Huber weights about twice the median residual (residual_ is scratch for the median).
+    auto scale = [&](const Params &x) {
+        for (std::int32_t k = 0; k < count_; ++k) residual_[k] = residual(x, k).norm();
+        std::nth_element(residual_, residual_ + count_ / 2, residual_ + count_);
+        return std::max(2.0 * residual_[count_ / 2], 1e-6);
+    };
+    auto weight = [](double size, double s) { return size > s ? s / size : 1.0; };
+    auto cost = [&](const Params &x, double s) {
+        double sum = 0.0;
+        for (std::int32_t k = 0; k < count_; ++k) {
+            const double size = residual(x, k).norm();
+            sum += weight(size, s) * size * size;
+        }
+        return sum;
+    };
+
+    Params x = Params::Zero();
+    const double s = scale(x);
+    const double start_cost = cost(x, s);
+    Eigen::Matrix<double, 10, 10> normal = Eigen::Matrix<double, 10, 10>::Zero();
+    for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+        const double s_now = scale(x);
+        normal.setZero();
+        Params gradient = Params::Zero();
+        for (std::int32_t k = 0; k < count_; ++k) {
+            const Residual e = residual(x, k);
+            const Eigen::Matrix<double, 6, 10> j = screw.jacobian(x, rotation(k), translation(k), samples_[k].reading - first);
+            const double w = weight(e.norm(), s_now);
+            normal += w * j.transpose() * j;
+            gradient += w * j.transpose() * e;
+        }
+        const Params step = normal.ldlt().solve(-gradient);
+        if (!step.allFinite()) return;
+        x += step;
+        if (step.norm() < 1e-12) break;
+    }
+    if (!x.allFinite() || !(cost(x, s) <= start_cost)) return;
+
+    const Vec3 u = screw.direction(x);
+    Vec3 c = screw.point(x);
+    c += (reference - c).dot(u) * u;
+    // Uncertainty: the weighted residuals' variance over the cost's curvature; the largest spread of the
+    // direction's two and the point's two unknowns.
+    const double n = count_;
+    const double variance = cost(x, scale(x)) / std::max(6.0 * n - 10.0, 1.0);
+    const Eigen::Matrix<double, 10, 10> covariance = variance * normal.ldlt().solve(Eigen::Matrix<double, 10, 10>::Identity());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> direction_spread(covariance.topLeftCorner<2, 2>());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> point_spread(covariance.block<2, 2>(2, 2));
+    store_vec3(u, estimate.joint.direction);
+    store_vec3(c, estimate.joint.point);
+    estimate.direction_sigma_rad = std::sqrt(std::max(direction_spread.eigenvalues()(1), 0.0));
+    estimate.point_sigma_m = std::sqrt(std::max(point_spread.eigenvalues()(1), 0.0));
 }
 
 void AxisFit::solve_prismatic(const Vec3 &reference, amb_axis_estimate &estimate) const {

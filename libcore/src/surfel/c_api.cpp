@@ -34,11 +34,15 @@ int amb_surfel_model_merge(amb_surfel_model *model, const amb_cloud *cloud, cons
     return model->merge(*cloud, amb::transform_from_row_major(T_cam_model), stats ? *stats : local);
 }
 
-int amb_surfel_model_observe_left_behind(amb_surfel_model *model, const amb_depth_image *depth,
-                                         const double T_cam_before[16], const double T_cam_now[16], double tolerance_m) {
-    if (!model || !depth || !depth->depth_mm || !T_cam_before || !T_cam_now) return AMB_E_INVALID_ARGUMENT;
-    return model->observe_left_behind(*depth, amb::transform_from_row_major(T_cam_before),
-                                      amb::transform_from_row_major(T_cam_now), tolerance_m);
+int amb_surfel_model_mark_places(amb_surfel_model *model, const double T_cam_model[16]) {
+    if (!model || !T_cam_model) return AMB_E_INVALID_ARGUMENT;
+    return model->mark_places(amb::transform_from_row_major(T_cam_model));
+}
+
+int amb_surfel_model_observe_left_behind(amb_surfel_model *model, const amb_depth_image *depth, const double T_cam_now[16],
+                                         double tolerance_m) {
+    if (!model || !depth || !depth->depth_mm || !T_cam_now) return AMB_E_INVALID_ARGUMENT;
+    return model->observe_left_behind(*depth, amb::transform_from_row_major(T_cam_now), tolerance_m);
 }
 
 int amb_surfel_model_remove_left_behind(amb_surfel_model *model, int32_t *removed) {

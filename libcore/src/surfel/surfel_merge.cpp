@@ -18,6 +18,8 @@ void SurfelModel::make_surfel(std::int32_t i, const DepthCloud &cloud, std::int3
     confirmations_[i] = 1;
     created_at_[i] = merges_;
     colour_view_[i] = facing;
+    Eigen::Map<Eigen::Vector3f>(place_positions_ + 3 * i) = p;
+    Eigen::Map<Eigen::Vector3f>(place_normals_ + 3 * i) = n;
     stayed_votes_[i] = followed_votes_[i] = 0;
 }
 

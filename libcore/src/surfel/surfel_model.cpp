@@ -37,6 +37,8 @@ void SurfelModel::lay_out(MemoryLayout &layout, const Config &c, SurfelModel *se
     std::int32_t *confirmations = layout.take<std::int32_t>(m);
     std::int32_t *created_at = layout.take<std::int32_t>(m);
     float *colour_view = layout.take<float>(m);
+    float *place_positions = layout.take<float>(3 * m);
+    float *place_normals = layout.take<float>(3 * m);
     std::int32_t *stayed_votes = layout.take<std::int32_t>(m);
     std::int32_t *followed_votes = layout.take<std::int32_t>(m);
     float *nearest_depth = layout.take<float>(n);
@@ -49,6 +51,8 @@ void SurfelModel::lay_out(MemoryLayout &layout, const Config &c, SurfelModel *se
     self->confirmations_ = confirmations;
     self->created_at_ = created_at;
     self->colour_view_ = colour_view;
+    self->place_positions_ = place_positions;
+    self->place_normals_ = place_normals;
     self->stayed_votes_ = stayed_votes;
     self->followed_votes_ = followed_votes;
     self->nearest_depth_ = nearest_depth;
@@ -77,6 +81,8 @@ int SurfelModel::set(std::int32_t count, const float *positions, const float *no
     std::memcpy(positions_, positions, 3 * n * sizeof(float));
     std::memcpy(normals_, normals, 3 * n * sizeof(float));
     std::memcpy(radii_, radii, n * sizeof(float));
+    std::memcpy(place_positions_, positions, 3 * n * sizeof(float));  // placed as if seen at the identity pose
+    std::memcpy(place_normals_, normals, 3 * n * sizeof(float));
     for (std::size_t i = 0; i < n; ++i) {
         for (int c = 0; c < 3; ++c) colours_[3 * i + c] = colours ? colours[3 * i + c] : 0;
         confirmations_[i] = confirmations ? confirmations[i] : 1;

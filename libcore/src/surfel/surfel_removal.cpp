@@ -16,6 +16,8 @@ std::int32_t SurfelModel::remove_where(Drop drop) {
                 positions_[3 * kept + c] = positions_[3 * i + c];
                 normals_[3 * kept + c] = normals_[3 * i + c];
                 colours_[3 * kept + c] = colours_[3 * i + c];
+                place_positions_[3 * kept + c] = place_positions_[3 * i + c];
+                place_normals_[3 * kept + c] = place_normals_[3 * i + c];
             }
             radii_[kept] = radii_[i];
             confirmations_[kept] = confirmations_[i];
@@ -42,12 +44,9 @@ std::int32_t SurfelModel::remove_unconfirmed() {
 
 namespace {
 
-// How far behind surfel position q (model frame) at pose (r, t) the depth image's surface is, in metres;
-// NaN when the surfel faces away, projects outside the image or its pixel has no reading.
-float depth_behind(const amb_depth_image &depth, const amb_intrinsics &k, const Eigen::Matrix3f &r,
-                   const Eigen::Vector3f &t, const float *q, const float *normal) {
-    const Eigen::Vector3f p = r * Eigen::Map<const Eigen::Vector3f>(q) + t;
-    const Eigen::Vector3f n = r * Eigen::Map<const Eigen::Vector3f>(normal);
+// How far behind a surfel at p with normal n (camera frame) the depth image's surface is, in metres; NaN when
+// the surfel faces away, projects outside the image or its pixel has no reading.
+float depth_behind(const amb_depth_image &depth, const amb_intrinsics &k, const Eigen::Vector3f &p, const Eigen::Vector3f &n) {
     if (!(p.z() > 0.0f) || n.dot(p) >= 0.0f) return NAN;
     const long u = std::lround(k.fx * p.x() / p.z() + k.cx), v = std::lround(k.fy * p.y() / p.z() + k.cy);
     if (u < 0 || v < 0 || u >= k.width || v >= k.height) return NAN;
@@ -57,22 +56,36 @@ float depth_behind(const amb_depth_image &depth, const amb_intrinsics &k, const 
 
 }  // namespace
 
-int SurfelModel::observe_left_behind(const amb_depth_image &depth, const Matrix4 &T_cam_before, const Matrix4 &T_cam_now,
-                                     double tolerance_m) {
+int SurfelModel::mark_places(const Matrix4 &T_cam_model) {
+    if (!is_rigid_transform(T_cam_model)) return error_.fail(AMB_E_INVALID_ARGUMENT, "T_cam_model is not a rigid transform");
+    const Eigen::Matrix3f r = T_cam_model.topLeftCorner<3, 3>().cast<float>();
+    const Eigen::Vector3f t = T_cam_model.topRightCorner<3, 1>().cast<float>();
+    for (std::int32_t i = 0; i < count_; ++i) {
+        Eigen::Map<Eigen::Vector3f>(place_positions_ + 3 * i) = r * Eigen::Map<const Eigen::Vector3f>(positions_ + 3 * i) + t;
+        Eigen::Map<Eigen::Vector3f>(place_normals_ + 3 * i) = r * Eigen::Map<const Eigen::Vector3f>(normals_ + 3 * i);
+        stayed_votes_[i] = followed_votes_[i] = 0;
+    }
+    error_.clear();
+    return AMB_OK;
+}
+
+int SurfelModel::observe_left_behind(const amb_depth_image &depth, const Matrix4 &T_cam_now, double tolerance_m) {
     const amb_intrinsics &k = config_.camera;
     if (depth.width != k.width || depth.height != k.height || depth.stride < depth.width)
         return error_.fail(AMB_E_INVALID_ARGUMENT, "depth image %dx%d (stride %d) is not the camera's %dx%d",
                            depth.width, depth.height, depth.stride, k.width, k.height);
-    if (!is_rigid_transform(T_cam_before) || !is_rigid_transform(T_cam_now))
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "T_cam_before or T_cam_now is not a rigid transform");
+    if (!is_rigid_transform(T_cam_now)) return error_.fail(AMB_E_INVALID_ARGUMENT, "T_cam_now is not a rigid transform");
     if (!(tolerance_m > 0) || !std::isfinite(tolerance_m))
         return error_.fail(AMB_E_INVALID_ARGUMENT, "tolerance_m %g must be > 0", tolerance_m);
-    const Eigen::Matrix3f r0 = T_cam_before.topLeftCorner<3, 3>().cast<float>(), r1 = T_cam_now.topLeftCorner<3, 3>().cast<float>();
-    const Eigen::Vector3f t0 = T_cam_before.topRightCorner<3, 1>().cast<float>(), t1 = T_cam_now.topRightCorner<3, 1>().cast<float>();
+    const Eigen::Matrix3f r = T_cam_now.topLeftCorner<3, 3>().cast<float>();
+    const Eigen::Vector3f t = T_cam_now.topRightCorner<3, 1>().cast<float>();
     const float near = static_cast<float>(tolerance_m), far = 2.0f * near;
     for (std::int32_t i = 0; i < count_; ++i) {
-        const float where_it_was = std::fabs(depth_behind(depth, k, r0, t0, positions_ + 3 * i, normals_ + 3 * i));
-        const float where_it_is = std::fabs(depth_behind(depth, k, r1, t1, positions_ + 3 * i, normals_ + 3 * i));
+        const Eigen::Vector3f p_now = r * Eigen::Map<const Eigen::Vector3f>(positions_ + 3 * i) + t;
+        const Eigen::Vector3f n_now = r * Eigen::Map<const Eigen::Vector3f>(normals_ + 3 * i);
+        const float where_it_was = std::fabs(depth_behind(depth, k, Eigen::Map<const Eigen::Vector3f>(place_positions_ + 3 * i),
+                                                          Eigen::Map<const Eigen::Vector3f>(place_normals_ + 3 * i)));
+        const float where_it_is = std::fabs(depth_behind(depth, k, p_now, n_now));
         // NaN (not seen in one of the poses) compares false: no vote.
         stayed_votes_[i] += where_it_was < near && where_it_is > far;
         followed_votes_[i] += where_it_is < near && where_it_was > far;

@@ -26,8 +26,8 @@ public:
 
     int start(const DepthCloud &cloud, const Matrix4 &T_cam_model, amb_surfel_merge_stats &stats);
     int merge(const DepthCloud &cloud, const Matrix4 &T_cam_model, amb_surfel_merge_stats &stats);
-    int observe_left_behind(const amb_depth_image &depth, const Matrix4 &T_cam_before, const Matrix4 &T_cam_now,
-                            double tolerance_m);
+    int mark_places(const Matrix4 &T_cam_model);
+    int observe_left_behind(const amb_depth_image &depth, const Matrix4 &T_cam_now, double tolerance_m);
     std::int32_t remove_left_behind();
     int set(std::int32_t count, const float *positions, const float *normals, const float *radii,
             const std::uint8_t *colours, const std::int32_t *confirmations);
@@ -62,7 +62,9 @@ private:
     std::int32_t *confirmations_ = nullptr;
     std::int32_t *created_at_ = nullptr;  // merges_ when made
     float *colour_view_ = nullptr;        // normal . camera axis of the view the colour came from
-    std::int32_t *stayed_votes_ = nullptr;    // frames that showed surfel i where it was (observe_left_behind)
+    float *place_positions_ = nullptr;  // camera frame: where surfel i was seen when made, or mark_places put it
+    float *place_normals_ = nullptr;
+    std::int32_t *stayed_votes_ = nullptr;    // frames that showed surfel i at its place (observe_left_behind)
     std::int32_t *followed_votes_ = nullptr;  // frames that showed it where the model now puts it
     // Per point of a cloud, max_points long: projective matching.
     float *nearest_depth_ = nullptr;

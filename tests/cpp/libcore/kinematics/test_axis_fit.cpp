@@ -161,6 +161,55 @@ TEST(AxisFit, MeasuresTheGainAndThePitchOfABadJoint) {
     EXPECT_NEAR(distance_to_line(vec(e.joint.point), s.point, s.direction), 0.0, 1e-12);
 }
 
+TEST(AxisFit, TheReadingsAnglesKeepATrackersShortTurnsFromMovingTheAxis) {
+    // A hand 0.7 m from the axis; the tracker's rotations turn 1.5% short (its positions are right), and
+    // the last tenth of the sweep is tracked 3 mm off (a poorly seen end), with Kinect-like noise.
+    Sweep s;
+    s.point = Vec3(0.0, 0.7, 1.0);
+    s.direction = Vec3(1.0, 0.0, 0.2).normalized();
+    s.hand_start = make_pose(Mat3::Identity(), Vec3(0.0, 0.0, 0.9));
+    s.poses = 301;
+    s.rotation_noise = 0.02 * M_PI / 180.0;
+    s.position_noise = 0.3e-3;
+    const double short_by = 0.015;
+    const Vec3 hand = s.hand_start.topRightCorner<3, 1>();
+    std::mt19937 rng(8);
+    std::vector<std::vector<double>> poses;
+    std::vector<double> readings;
+    for (int k = 0; k < s.poses; ++k) {
+        const double reading = s.range * (static_cast<double>(k) / (s.poses - 1) - 0.5);
+        Mat4 tracked = noisy(motion(s, reading) * s.hand_start, s, rng);
+        tracked.topLeftCorner<3, 3>() = Eigen::AngleAxisd(-short_by * reading, s.direction).toRotationMatrix() *
+                                        tracked.topLeftCorner<3, 3>();
+        if (k > 9 * s.poses / 10) tracked.topRightCorner<3, 1>() += Vec3(0.0, 3e-3, 0.0);
+        poses.push_back(row_major(tracked));
+        readings.push_back(reading);
+    }
+    auto fitted = [&](int angles_from_readings) {
+        amb_axis_fit_config config = fit_config(400);
+        config.angles_from_readings = angles_from_readings;
+        AxisFitInMemory fit(config);
+        EXPECT_EQ(fit.status, AMB_OK);
+        for (int k = 0; k < s.poses; ++k) EXPECT_EQ(amb_axis_fit_add(fit.handle, poses[k].data(), readings[k]), AMB_OK);
+        amb_axis_estimate e{};
+        EXPECT_EQ(amb_axis_fit_solve(fit.handle, hand.data(), &e), AMB_OK);
+        return e;
+    };
+    const amb_axis_estimate by_rotations = fitted(0), by_readings = fitted(1);
+    const double rotations_off = distance_to_line(vec(by_rotations.joint.point), s.point, s.direction);
+    const double readings_off = distance_to_line(vec(by_readings.joint.point), s.point, s.direction);
+    RecordProperty("point_error_by_rotations_mm", std::to_string(1e3 * rotations_off));
+    RecordProperty("point_error_by_readings_mm", std::to_string(1e3 * readings_off));
+    EXPECT_GT(rotations_off, 5e-3) << "the scale error times the lever";
+    EXPECT_LT(readings_off, 1.5e-3) << "the run of frames 3 mm off, weighted down, moves it by a fraction of that";
+    EXPECT_LT(readings_off, 0.1 * rotations_off);
+    EXPECT_LT(angle_between_lines(vec(by_readings.joint.direction), s.direction), 0.05 * M_PI / 180.0);
+    EXPECT_GT(vec(by_readings.joint.direction).dot(s.direction), 0.0) << "still oriented by the readings";
+    EXPECT_NEAR(by_readings.motion_per_reading, 1.0 - short_by, 2e-3) << "the tracker's own gain is still reported";
+    // Nearest the reference along the axis.
+    EXPECT_NEAR((vec(by_readings.joint.point) - hand).dot(vec(by_readings.joint.direction)), 0.0, 1e-9);
+}
+
 TEST(AxisFit, RecognisesAPrismaticJointAndItsDirection) {
     AxisFitInMemory fit(fit_config(400));
     std::mt19937 rng(5);
@@ -222,10 +271,16 @@ TEST(AxisFit, ExplainsWhatItCannotFit) {
     EXPECT_EQ(amb_axis_fit_check_config(&bad_config, why, sizeof why), AMB_E_INVALID_ARGUMENT);
     EXPECT_NE(std::string(why).find("max_poses"), std::string::npos);
     EXPECT_EQ(amb_axis_fit_bytes_required(&bad_config), 0u);
+    bad_config = fit_config(10);
+    bad_config.angles_from_readings = 2;
+    EXPECT_EQ(amb_axis_fit_check_config(&bad_config, why, sizeof why), AMB_E_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(why).find("angles_from_readings"), std::string::npos);
 }
 
 TEST(AxisFit, MakesNoAllocationWhileFittingSweeps) {
-    AxisFitInMemory fit(fit_config(400));
+    amb_axis_fit_config config = fit_config(400);
+    config.angles_from_readings = 1;  // the rotation fit and the refinement after it
+    AxisFitInMemory fit(config);
     std::mt19937 rng(7);
     Sweep s;
     s.rotation_noise = 1e-3;

@@ -222,7 +222,7 @@ TEST(SurfelModel, SurfelsThatStayedBehindWhileTheHandMovedAreRemoved) {
     }
     ASSERT_GT(seen_behind, (count - hand) / 2);
     auto observe = [&](const amb_depth_image &frame, const double *T_now) {
-        return amb_surfel_model_observe_left_behind(f.model, &frame, kIdentity, T_now, 0.003);
+        return amb_surfel_model_observe_left_behind(f.model, &frame, T_now, 0.003);
     };
     int32_t removed = -1;
     // One frame is not enough evidence.
@@ -253,7 +253,53 @@ TEST(SurfelModel, SurfelsThatStayedBehindWhileTheHandMovedAreRemoved) {
     ASSERT_EQ(observe(view, kIdentity), AMB_OK);
     ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &removed), AMB_OK);
     EXPECT_EQ(removed, 0);
-    EXPECT_EQ(amb_surfel_model_observe_left_behind(f.model, &view, kIdentity, now, 0.0), AMB_E_INVALID_ARGUMENT);
+    EXPECT_EQ(amb_surfel_model_observe_left_behind(f.model, &view, now, 0.0), AMB_E_INVALID_ARGUMENT);
+}
+
+TEST(SurfelModel, ASurfelsPlaceIsWhereItWasSeenWhenMadeUntilMarkPlacesMovesIt) {
+    // A "hand" strip (u 100-199, 1 m) starts the model. It comes 10 cm nearer, and a static part appears
+    // beside it (u 400-499, 1 m): merged at that pose, the static part's surfels are made there.
+    Fusion f;
+    ASSERT_EQ(f.start(wall(1000, 100, 199)), AMB_OK);
+    auto hand_at = [](uint16_t depth_mm, int u_min, int u_max) {
+        std::vector<uint16_t> view = wall(1000, 400, 499);
+        for (int v = 0; v < 480; ++v)
+            for (int u = u_min; u <= u_max; ++u) view[v * 640 + u] = depth_mm;
+        return view;
+    };
+    auto nearer = [](double metres) {
+        return std::vector<double>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, -metres, 0, 0, 0, 1};
+    };
+    const std::vector<uint16_t> second = hand_at(900, 70, 190);
+    ASSERT_EQ(f.frame(second), AMB_OK);
+    ASSERT_EQ(amb_surfel_model_merge(f.model, f.cloud, nearer(0.1).data(), nullptr), AMB_OK);
+    // In the model's frame the hand's surfels lie 1 m away, the static part's 1.1 m.
+    auto count_static = [&] {
+        int32_t n = 0;
+        for (int32_t i = 0; i < amb_surfel_model_count(f.model); ++i) n += f.z(i) > 1.05f;
+        return n;
+    };
+    const int32_t made = count_static(), hand = amb_surfel_model_count(f.model) - made;
+    ASSERT_GT(made, 20000);
+    // The hand comes 10 cm nearer again; the static part stays. Its surfels are judged where they were
+    // seen (at the second pose), the hand's where the first frame saw them.
+    const std::vector<uint16_t> third = hand_at(800, 40, 180);
+    const amb_depth_image view{third.data(), 640, 480, 640};
+    const std::vector<double> now = nearer(0.2);
+    for (int frame = 0; frame < 2; ++frame) ASSERT_EQ(amb_surfel_model_observe_left_behind(f.model, &view, now.data(), 0.003), AMB_OK);
+    int32_t removed = -1;
+    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &removed), AMB_OK);
+    EXPECT_GT(removed, made / 2) << "the static part's surfels, made at the second pose, stayed there";
+    EXPECT_EQ(amb_surfel_model_count(f.model) - count_static(), hand) << "no hand surfel went";
+    // mark_places: from now on each surfel's place is where the current pose puts it; nothing moves, so
+    // nothing stays behind.
+    ASSERT_EQ(amb_surfel_model_mark_places(f.model, now.data()), AMB_OK);
+    for (int frame = 0; frame < 2; ++frame) ASSERT_EQ(amb_surfel_model_observe_left_behind(f.model, &view, now.data(), 0.003), AMB_OK);
+    ASSERT_EQ(amb_surfel_model_remove_left_behind(f.model, &removed), AMB_OK);
+    EXPECT_EQ(removed, 0);
+    const double sheared[16] = {1, 0.2, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    EXPECT_EQ(amb_surfel_model_mark_places(f.model, sheared), AMB_E_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(amb_surfel_model_last_error(f.model)).find("T_cam_model"), std::string::npos);
 }
 
 TEST(SurfelModel, MergingRepeatedNoisyViewsAveragesTheNoiseAway) {
