@@ -16,6 +16,9 @@ Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, cons
                                                                  " is not one of the robot's " + std::to_string(joints) + " joints");
     if (!(config.turn_rad > 0) || !(config.speed_rad_s > 0) || !(config.arrived_rad > 0))
         return Status::error(Status::Code::invalid_argument, "turn_rad, speed_rad_s and arrived_rad must be > 0");
+    if (!(config.left_behind_tolerance_m >= 0) || !std::isfinite(config.left_behind_tolerance_m))
+        return Status::error(Status::Code::invalid_argument, "left_behind_tolerance_m must be >= 0");
+    const bool remove_left_behind = config.left_behind_tolerance_m > 0;
     std::vector<double> start(joints), reading(joints), speeds(joints, config.speed_rad_s);
     double time_s = 0;
     if (Status s = robot.read_positions(start.data(), &time_s); !s) return s;
@@ -38,6 +41,9 @@ Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, cons
             HandObservation hand;
             if (Status s = tracker.track(frame, hand); !s) return s;
             if (hand.visible) {
+                if (remove_left_behind) {
+                    if (Status s = tracker.observe_left_behind(frame, config.left_behind_tolerance_m); !s) return s;
+                }
                 bool merged = false;
                 if (Status s = tracker.merge_if_turned(merged); !s) return s;
             } else {
@@ -46,6 +52,9 @@ Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, cons
             if (Status s = robot.read_positions(reading.data(), &time_s); !s) return s;
             if (std::abs(reading[config.wrist_joint] - target_angle) < config.arrived_rad) break;
         }
+    }
+    if (remove_left_behind) {
+        if (Status s = tracker.remove_left_behind(report.left_behind); !s) return s;
     }
     report.merges = tracker.merges();
     report.seconds = frame.time_s - first_time;

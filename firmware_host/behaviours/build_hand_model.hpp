@@ -2,8 +2,11 @@
 //
 // BuildHandModel starts from the centred pose with the hand's 2D box: it makes the first frame the model,
 // then turns the wrist slowly to +turn, to -turn and back (2 x turn of the wrist seen, a frame about every
-// degree at the default speed), tracking every frame and merging every phi_model. Only the wrist moves;
-// the robot refuses any target outside its limits. TrackHand is then the HandPoseSource the other
+// degree at the default speed), tracking every frame and merging every phi_model. Beyond the thesis, every
+// tracked frame also counts, per surfel, whether it stayed where it was seen when made or followed the hand
+// (HandTracker::observe_left_behind), and at the end the surfels shown staying go: what the hand's box held
+// that the wrist does not turn (a wrist housing, the background). Only the wrist moves; the robot refuses
+// any target outside its limits. TrackHand is then the HandPoseSource the other
 // behaviours use: each next() grabs a frame and tracks the hand in it.
 #pragma once
 
@@ -23,12 +26,14 @@ struct BuildHandModelConfig {
     double arrived_rad = 0.002;            // the wrist is at its target within this
     double frame_timeout_s = 1.0;
     int max_frames = 5000;                 // gives up after this many frames
+    double left_behind_tolerance_m = 0.003;  // of the stayed/followed votes; 0: keep what stays (the thesis)
 };
 
 struct BuildHandModelReport {
     int frames = 0;
     int merges = 0;
     int lost_frames = 0;
+    int left_behind = 0;  // surfels removed as staying behind the turning hand
     double seconds = 0;  // on the camera's clock, first frame to last
 };
 

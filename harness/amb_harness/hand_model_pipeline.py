@@ -5,11 +5,13 @@ record_wrist_turn() drives a SimWorld through the turn of Sec. 4.2.3 (from the c
 degrees, to -90 degrees and back: 180 degrees of the wrist seen, a frame about every degree) and keeps the
 frames with their truth, so that one recording can be replayed through trackers with different options;
 build_from_recording() replays it as firmware_host's BuildHandModel does (track every frame, merge every
-phi_model). Beyond the thesis, remove_what_stays_behind() turns the joints between the wrist joint and
-the hand each way and removes from the model what stayed where it was (what the hand's box held beside the
-hand, a wrist cover). record_arm_motion() records a short move of the shoulder and elbow after the turn,
-track_frames() tracks such frames and tracking_errors() measures tracked poses against the truth. The
-tracker's options are amb_core.hand_tracker_defaults() unless overridden; THESIS_METHOD switches off every
+phi_model; beyond the thesis, every frame also shows, per surfel, whether it stayed where it was seen when
+made or followed the hand, and what stayed goes at the end: what the hand's box held that the wrist joint
+does not turn, the UR5's wrist 2 housing). Beyond the thesis too, remove_what_stays_behind() turns the
+joints between the wrist joint and the hand each way and removes from the model what stayed where it was
+(what the wrist joint turns beside the hand, BERT's wrist cover). record_arm_motion() records a short
+move of the shoulder and elbow after the turn, track_frames() tracks such frames and tracking_errors()
+measures tracked poses against the truth. The tracker's options are amb_core.hand_tracker_defaults() unless overridden; THESIS_METHOD switches off every
 addition beyond the thesis.
 """
 from dataclasses import dataclass
@@ -26,9 +28,10 @@ DISTAL_TURN_RAD = 0.35
 LEFT_BEHIND_TOLERANCE_M = 0.003
 
 # The additions beyond the thesis, off: no normal smoothing, no sub-pixel matching, the frame's normals in
-# the point-to-plane metric, no coarse phase, one ICP gate throughout, no removal of unconfirmed surfels.
+# the point-to-plane metric, no coarse phase, one ICP gate throughout, no removal of unconfirmed surfels nor
+# of what stays behind while the wrist turns (build_from_recording's remove_left_behind).
 THESIS_METHOD = dict(normal_smoothing_px=0, subpixel_matching=False, model_normals=False, coarse_stride=1,
-                     fine_max_distance_m=0.0, confirm_count=0, confirm_merges=0)
+                     fine_max_distance_m=0.0, confirm_count=0, confirm_merges=0, remove_left_behind=False)
 
 
 def intrinsics(camera):

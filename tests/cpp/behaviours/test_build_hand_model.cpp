@@ -19,6 +19,7 @@ struct FakeWorld {
     double limit = 1.75;
     double widest = 0;  // the largest |wrist| ever reached
     bool hand_gone = false;
+    bool housing = false;  // a part beside the palm that the wrist does not turn
     void advance(double dt) {
         time += dt;
         const double step = speed * dt;
@@ -54,6 +55,9 @@ Eigen::Isometry3d T_cam_hand(double wrist) {
            Eigen::AngleAxisd(wrist, Eigen::Vector3d(0, 1, 0.1).normalized()) * Eigen::Translation3d(0, -0.08, 0);
 }
 
+// The housing: a ball beside the palm's wrist end, off the wrist's axis, in the hand's frame at the start, where it stays.
+const amb::test::Sphere kHousing{{0.035, 0.06, 0.0}, 0.018};
+
 class FakeCamera : public amb::host::Camera {
 public:
     explicit FakeCamera(FakeWorld &world) : world_(world) {}
@@ -63,6 +67,16 @@ public:
         amb::test::Scene scene = world_.hand_gone ? amb::test::Scene() : amb::test::hand_like_object();
         scene.add(amb::test::Plane{{0, 0, 1}, 1.2});  // a wall behind
         rendering_ = scene.render(intrinsics(), T_cam_hand(world_.wrist) * Eigen::Isometry3d::Identity(), 0.00137, ++frames_);
+        if (world_.housing) {
+            amb::test::Scene housing;
+            housing.add(kHousing);
+            const amb::test::Rendering still = housing.render(intrinsics(), T_cam_hand(0), 0.00137, frames_);
+            for (std::size_t i = 0; i < still.depth_mm.size(); ++i)
+                if (still.depth_mm[i] > 0 && (rendering_.depth_mm[i] == 0 || still.depth_mm[i] < rendering_.depth_mm[i])) {
+                    rendering_.depth_mm[i] = still.depth_mm[i];
+                    for (int c = 0; c < 3; ++c) rendering_.rgb[3 * i + c] = still.rgb[3 * i + c];
+                }
+        }
         frame.depth_mm = rendering_.depth_mm.data();
         frame.rgb = rendering_.rgb.data();
         frame.width = 640, frame.height = 480, frame.time_s = world_.time, frame.index = frames_;
@@ -139,6 +153,48 @@ TEST(BuildHandModel, TurnsTheWristBothWaysAndBuildsAnAccurateModel) {
     const Eigen::Isometry3d truth = T_cam_hand(world.wrist) * T_cam_hand(0).inverse();
     EXPECT_LT(1000 * (final_pose.translation() - truth.translation()).norm(), 2.0);
     EXPECT_LT(Eigen::AngleAxisd(final_pose.linear().transpose() * truth.linear()).angle() * 180 / M_PI, 0.5);
+}
+
+TEST(BuildHandModel, RemovesWhatTheWristDoesNotTurn) {
+    // Surfels off the hand (farther than 5 mm from it: the housing, seen at every angle of the turn), the
+    // model's frame being the first frame's camera frame; with the votes off (the thesis) and on.
+    auto off_hand_surfels = [](double tolerance_m, int &removed) {
+        FakeWorld world;
+        world.housing = true;
+        FakeRobot robot(world);
+        FakeCamera camera(world);
+        auto t = tracker();
+        amb::host::BuildHandModelConfig config = turn_config();
+        config.left_behind_tolerance_m = tolerance_m;
+        amb::host::BuildHandModelReport report;
+        EXPECT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), config, report));
+        EXPECT_EQ(report.lost_frames, 0);
+        removed = report.left_behind;
+        const amb::test::Scene hand = amb::test::hand_like_object();
+        const Eigen::Isometry3d T_hand_model = T_cam_hand(0).inverse();
+        int off_hand = 0;
+        for (int32_t i = 0; i < amb_surfel_model_count(t->model()); ++i)
+            off_hand += hand.distance_to_surface(T_hand_model * Eigen::Map<const Eigen::Vector3f>(
+                                                     amb_surfel_model_positions(t->model()) + 3 * i).cast<double>()) > 0.005;
+        return off_hand;
+    };
+    int removed_off = -1, removed_on = -1;
+    const int kept_by_thesis = off_hand_surfels(0.0, removed_off), kept = off_hand_surfels(0.003, removed_on);
+    EXPECT_EQ(removed_off, 0);
+    EXPECT_GT(kept_by_thesis, 1000) << "the housing is in the hand's box";
+    EXPECT_GT(removed_on, 0);
+    // What is made in the last degrees of the turn back has moved too little since to show it stayed.
+    EXPECT_LT(kept, kept_by_thesis / 5) << kept << " of " << kept_by_thesis << " surfels off the hand left";
+    FakeWorld world;
+    FakeRobot robot(world);
+    FakeCamera camera(world);
+    auto t = tracker();
+    amb::host::BuildHandModelConfig config = turn_config();
+    config.left_behind_tolerance_m = -1.0;
+    amb::host::BuildHandModelReport report;
+    const Status s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), config, report);
+    EXPECT_EQ(s.code(), Status::Code::invalid_argument);
+    EXPECT_NE(s.message().find("left_behind_tolerance_m"), std::string::npos);
 }
 
 TEST(TrackHand, ReportsThePoseFrameByFrameAndLostWhenTheHandLeaves) {
