@@ -1,5 +1,5 @@
 """Layer: the arm's kinematic model identified on the simulated BERT (Sec. 4.2.4): every joint swept while
-the hand is tracked (poses from the simulator's truth with Kinect-like noise, kinematics/hand_poses.py), the
+the project's tracker follows the hand (kinematics/hand_poses.py, as amb eval kinematics), the
 axes found against the simulator's true ones, the model's predictions tested over a grid of targets reached
 by IK (Sec. 4.3.4), and the model drawn in camera space (Fig. 4.10)."""
 import time
@@ -24,7 +24,7 @@ def run(context):
     prismatic = [j["name"] for j in identification.model.joints if j["type"] == "prismatic"]
     reached = f"{identification.grid['reached']} of {identification.grid['targets']}"
     return [
-        Figure(TITLE, "hand poses from", "the simulator's truth + Kinect-like noise (Table 4.1)"),
+        Figure(TITLE, "hand poses from", "the project's tracker (ICP on the hand's surfel model)"),
         Figure(TITLE, "joints identified", len(identification.identified)),
         Figure(TITLE, "prismatic joints found", ", ".join(prismatic) or "none"),
         Figure(TITLE, "axis direction error (max)", round(axes["axis_dir_err_deg_max"], 3), "deg"),
@@ -33,6 +33,6 @@ def run(context):
         Figure(TITLE, "prediction error (median)", round(grid["pred_err_mm_median"], 2), "mm"),
         Figure(TITLE, "prediction error (p95)", round(grid["pred_err_mm_p95"], 2), "mm"),
         Figure(TITLE, "rotation error (median)", round(grid["rot_err_deg_median"], 3), "deg"),
-        Figure(TITLE, "simulated robot time", round(identification.sim_time_s, 1), "s (quick sweeps)"),
+        Figure(TITLE, "simulated robot time", round(identification.sim_time_s, 1), "s"),
         Figure(TITLE, "kinematics layer ran in", round(time.perf_counter() - started, 1), "s"),
     ]

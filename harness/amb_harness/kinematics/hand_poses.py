@@ -7,6 +7,8 @@
   standing in for the wave detector's box (amb eval wave measures that step). The tracker's hand frame is its
   own (the first view's centroid with that camera's axes), so the evaluation needs where it sits on the
   simulated hand: T_hand_tracked, from the truth of the first frame, used only to compare with the truth.
+  What the hand's box holds that the wrist joint does not turn (the UR5's wrist 2 housing) shows itself
+  staying where it was seen while the wrist turns, and goes at the end of the turn (build_from_recording).
   The hand's box also holds the part of the wrist that the wrist joint turns (BERT's wrist cover): it enters
   the model and, left there, stays behind when a joint between it and the hand turns (BERT's wrist flexion
   and deviation), holding the tracked turn short of the true one. So, beyond the thesis, those joints

@@ -14,7 +14,8 @@ from amb_harness.kinematics.true_axes import true_axes_in_camera
 
 # Faster than the behaviour's defaults (which suit the real robot); tracking still sees < 2 mm per frame.
 SIM_SETTINGS = {"max_sweep": 0.5, "max_sweep_speed": 0.2, "limit_margin": 0.12}
-# Faster still, for the report's figures, the demo and the tests: half the frames to render.
+# Faster still, for the tests: half the frames to render. (The tracker keeps up with the arm's joints and a
+# rail at this speed, not with the neck's tilt, which moves the camera.)
 QUICK_SETTINGS = {**SIM_SETTINGS, "speed_fraction": 0.5, "max_sweep_speed": 0.3}
 MAX_SIM_TIME_S = 20 * 60.0   # the thesis: about 20 minutes for 9 joints
 
