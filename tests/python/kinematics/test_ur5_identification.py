@@ -1,0 +1,53 @@
+"""The second arm, a UR5 on the table before a fixed Kinect (robots/ur5), identified with the project's
+tracker against the simulator's truth: IdentifyKinematics sweeps its six joints at the eval's speed and
+every axis comes out where it is. Two parts of the pipeline carry this arm: the hand model's build removes
+the wrist 2 housing, which the wrist turn does not turn (left there, it holds the wrist's tracked turn
+0.66 degrees off its axis), and the axis fit takes the joints' angles from their readings (with the tracked
+rotations' angles the long levers turn a 1.6% short turn of the shoulder lift into 10 mm off its axis)."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
+
+from amb_harness.kinematics.errors import angle_deg  # noqa: E402
+from amb_harness.kinematics.hand_poses import TrackedHand  # noqa: E402
+from amb_harness.kinematics.sim_identification import identify  # noqa: E402
+from amb_harness.kinematics.sim_run import MAX_SIM_TIME_S, SIM_SETTINGS  # noqa: E402
+from amb_harness.kinematics.true_axes import line_distance, true_axes_in_camera  # noqa: E402
+from amb_harness.robot_description import load_robot_description  # noqa: E402
+from amb_harness.sim import SimWorld  # noqa: E402
+
+UR5 = Path(__file__).resolve().parents[3] / "robots" / "ur5" / "ur5.toml"
+MAX_AXIS_POSITION_MM = 2.0   # amb eval kinematics' target
+# The target is 0.5 degrees; the wrist 3 joint, which turns the hand about its own long axis, measures
+# 0.49 (amb eval kinematics --robot robots/ur5/ur5.toml), so the test leaves room for another machine's
+# floating point.
+MAX_AXIS_DIRECTION_DEG = 0.6
+
+
+@pytest.fixture(scope="module")
+def identified():
+    """(joint name, fitted direction, fitted point, true direction, true point) per joint."""
+    description = load_robot_description(UR5)
+    with SimWorld(description, seed=0) as world:
+        hand = TrackedHand(world, seed=0)
+        initial = world.true_positions()
+        behaviour, _ = identify(world, hand, SIM_SETTINGS, MAX_SIM_TIME_S)
+        assert behaviour.progress == "done", behaviour.error
+        truth = true_axes_in_camera(world, initial)
+    index = {name: i for i, name in enumerate(description.joint_names)}
+    return [(j["name"], np.asarray(j["fit"].joint.direction), np.asarray(j["fit"].joint.point),
+             *truth[index[j["name"]]]) for j in behaviour.joints]
+
+
+def test_every_joint_of_the_ur5_is_identified(identified):
+    assert [name for name, *_ in identified] == load_robot_description(UR5).joint_names
+
+
+@pytest.mark.parametrize("joint", range(6))
+def test_each_axis_is_where_the_simulator_has_it(identified, joint):
+    name, direction, point, true_direction, true_point = identified[joint]
+    assert angle_deg(direction, true_direction) <= MAX_AXIS_DIRECTION_DEG, name
+    assert line_distance(point, true_point, true_direction) * 1e3 <= MAX_AXIS_POSITION_MM, name
