@@ -6,11 +6,21 @@
 // tracked frame also counts, per surfel, whether it stayed where it was seen when made or followed the hand
 // (HandTracker::observe_left_behind), and at the end the surfels shown staying go: what the hand's box held
 // that the wrist does not turn (a wrist housing, the background). Only the wrist moves; the robot refuses
-// any target outside its limits. TrackHand is then the HandPoseSource the other
-// behaviours use: each next() grabs a frame and tracks the hand in it.
+// any target outside its limits.
+//
+// remove_what_stays_behind then turns each joint between the wrist joint and the hand (BERT's wrist flexion
+// and deviation) up and down and back, within its limits less a margin, tracking the hand: what the wrist
+// joint turns beside the hand (a wrist cover) is in the model and stays where it was while these joints
+// turn. Before each joint's turns every surfel's place becomes where it is (HandTracker::mark_places); every
+// tracked frame votes; after the joint's turns the surfels shown staying go. Rounds repeat it all: each
+// tracks the turns better, with less left behind.
+//
+// TrackHand is then the HandPoseSource the other behaviours use: each next() grabs a frame and tracks the
+// hand in it.
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "amb/host/camera.hpp"
 #include "amb/host/robot.hpp"
@@ -25,7 +35,7 @@ struct BuildHandModelConfig {
     double speed_rad_s = 0.52;             // about a degree per frame at 30 Hz
     double arrived_rad = 0.002;            // the wrist is at its target within this
     double frame_timeout_s = 1.0;
-    int max_frames = 5000;                 // gives up after this many frames
+    int max_frames = 5000;                 // a turn gives up after this many frames
     double left_behind_tolerance_m = 0.003;  // of the stayed/followed votes; 0: keep what stays (the thesis)
 };
 
@@ -39,6 +49,32 @@ struct BuildHandModelReport {
 
 Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, const amb_pixel_rect &hand_rect,
                         const BuildHandModelConfig &config, BuildHandModelReport &report);
+
+struct DistalJoint {
+    std::size_t joint = 0;  // the robot's joint index
+    double lower_rad = 0, upper_rad = 0;  // its limits
+};
+
+struct DistalTurnsConfig {
+    std::vector<DistalJoint> joints;  // the joints between the wrist joint and the hand
+    double turn_rad = 0.35;           // each way from the current reading ...
+    double limit_margin_rad = 0.05;   // ... stopping this short of the limits
+    double speed_rad_s = 0.52;
+    double arrived_rad = 0.002;
+    double frame_timeout_s = 1.0;
+    int max_frames = 5000;            // per turn
+    int rounds = 2;
+    double tolerance_m = 0.003;       // of the stayed/followed votes
+};
+
+struct DistalTurnsReport {
+    int frames = 0;
+    int lost_frames = 0;
+    int removed = 0;  // surfels removed as staying behind
+};
+
+Status remove_what_stays_behind(Robot &robot, Camera &camera, HandTracker &tracker, const DistalTurnsConfig &config,
+                                DistalTurnsReport &report);
 
 class TrackHand : public HandPoseSource {
 public:

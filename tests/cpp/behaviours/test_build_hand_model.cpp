@@ -197,6 +197,55 @@ TEST(BuildHandModel, RemovesWhatTheWristDoesNotTurn) {
     EXPECT_NE(s.message().find("left_behind_tolerance_m"), std::string::npos);
 }
 
+TEST(RemoveWhatStaysBehind, TurnsTheDistalJointWithinItsLimitsAndRemovesThePartThatStays) {
+    // The model built with the votes off keeps the housing; the wrist joint then stands in for a joint
+    // between it and the hand (the housing stays while it turns).
+    FakeWorld world;
+    world.housing = true;
+    FakeRobot robot(world);
+    FakeCamera camera(world);
+    auto t = tracker();
+    amb::host::BuildHandModelConfig build = turn_config();
+    build.left_behind_tolerance_m = 0.0;
+    amb::host::BuildHandModelReport built;
+    ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), build, built));
+    amb::test::Scene housing;
+    housing.add(kHousing);
+    const amb::test::Scene hand = amb::test::hand_like_object();
+    auto on_housing = [&] {
+        const Eigen::Isometry3d T_hand_model = T_cam_hand(0).inverse();
+        int n = 0;
+        for (int32_t i = 0; i < amb_surfel_model_count(t->model()); ++i) {
+            const Eigen::Vector3d p = T_hand_model *
+                Eigen::Map<const Eigen::Vector3f>(amb_surfel_model_positions(t->model()) + 3 * i).cast<double>();
+            n += housing.distance_to_surface(p) < 0.002 && hand.distance_to_surface(p) > 0.005;
+        }
+        return n;
+    };
+    // (The copies of the housing made at other angles of the wrist turn lie off it in the model: they are
+    // not where it stays, and these turns cannot show them staying there.)
+    const int before = on_housing();
+    ASSERT_GT(before, 200) << "the housing is in the model";
+    world.widest = 0;
+    amb::host::DistalTurnsConfig config;
+    config.joints = {{1, -1.0, 0.3}};  // the limits stop the turn up at 0.25 rad
+    config.turn_rad = 0.6;              // the housing is a small ball 3.5 cm from the axis: turned far enough
+                                        // to leave where it was
+    amb::host::DistalTurnsReport report;
+    ASSERT_TRUE(amb::host::remove_what_stays_behind(robot, camera, *t, config, report));
+    EXPECT_EQ(report.lost_frames, 0);
+    EXPECT_GT(report.removed, 0);
+    EXPECT_NEAR(world.widest, 0.6, config.arrived_rad) << "0.6 down; up only to 0.25, the limit less the margin";
+    EXPECT_NEAR(world.wrist, 0.0, 1e-9) << "and back";
+    const int after = on_housing();
+    EXPECT_LT(after, before / 2) << after << " of " << before << " housing surfels left";
+
+    config.joints = {{1, 0.3, -0.5}};
+    const Status s = amb::host::remove_what_stays_behind(robot, camera, *t, config, report);
+    EXPECT_EQ(s.code(), Status::Code::invalid_argument);
+    EXPECT_NE(s.message().find("distal joint 1"), std::string::npos);
+}
+
 TEST(TrackHand, ReportsThePoseFrameByFrameAndLostWhenTheHandLeaves) {
     FakeWorld world;
     FakeRobot robot(world);
