@@ -119,10 +119,11 @@ def joints_after_wrist(description):
 
 
 def remove_what_stays_behind(world, description, tracker, speed_deg_s=30.0):
-    """As firmware_host's remove_what_stays_behind (one round), on the simulated world: turns each joint after
-    the wrist joint up and down by DISTAL_TURN_RAD (within its limits) and back, tracking the hand; every tracked frame counts, per surfel, as showing it stayed where it was before the
-    joint moved or followed the hand, and after each joint's turns the surfels shown staying go. Returns
-    (frames, frames lost, surfels removed)."""
+    """As firmware_host's remove_what_stays_behind (one round), on the simulated world: turns each joint
+    after the wrist joint up and down by DISTAL_TURN_RAD (within its limits) and back, tracking the hand;
+    every tracked frame counts, per surfel, as showing it stayed where it was before the joint moved or
+    followed the hand, and after each joint's turns the surfels shown staying go. Returns (frames, frames
+    lost, surfels removed)."""
     frames = lost = removed = 0
     for joint in joints_after_wrist(description):
         start = world.measured_positions()
