@@ -7,9 +7,10 @@
 //      reading, down past it and back, every other joint still; a direction stops early where the tracker
 //      loses the hand. Every pose of a converged alignment, with the joint's reading, goes into libcore's
 //      least-squares axis fit, which takes the angles from the readings (angles_from_readings: the
-//      encoders are calibrated, a tracker's turns can be short in scale); the axis is oriented so that the measured motion follows the readings
-//      (Sec. 5.1.5: the measured angle may come out negative), and a sweep whose measured motion per
-//      reading is not 1 within max_gain_error, or that covered too little, is redone;
+//      encoders are calibrated, a tracker's turns can be short in scale); the axis is oriented so that
+//      the measured motion follows the readings (Sec. 5.1.5: the measured angle may come out negative),
+//      and a sweep whose measured motion per reading is not 1 within max_gain_error, or that covered too
+//      little, is redone;
 //   3. assembles the zero-reference model: the camera moves with the neck, so the neck's joints enter the
 //      chain first and in reverse (camera, tilt, pan, torso, shoulder ...), each with the axis the camera
 //      saw the hand turn about; the arm's joints follow in order.

@@ -168,7 +168,7 @@ struct ReadingsScrew {
     Residual residual(const Params &x, const Mat3 &r, const Vec3 &t, double phi) const {
         const Vec3 c = point(x);
         const Mat3 turn = rotation_about(direction(x), phi);
-        const Mat3 start = rotation_about_vector(x.segment<3>(4)) * r0;
+        const Mat3 start = amb::transform_from_rotation_vector(x.segment<3>(4), Vec3::Zero()).topLeftCorner<3, 3>() * r0;
         Residual e;
         e.head<3>() = t - (turn * (t0 + x.segment<3>(7) - c) + c);
         e.tail<3>() = kRotationLever_m * rotation_log(r * (turn * start).transpose());
@@ -184,10 +184,6 @@ struct ReadingsScrew {
             j.col(i) = (residual(x + step, r, t, phi) - residual(x - step, r, t, phi)) / (2.0 * h);
         }
         return j;
-    }
-    static Mat3 rotation_about_vector(const Vec3 &v) {
-        const double angle = v.norm();
-        return angle > 0.0 ? rotation_about(v / angle, angle) : Mat3::Identity();
     }
 };
 

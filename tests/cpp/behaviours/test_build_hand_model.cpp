@@ -55,8 +55,25 @@ Eigen::Isometry3d T_cam_hand(double wrist) {
            Eigen::AngleAxisd(wrist, Eigen::Vector3d(0, 1, 0.1).normalized()) * Eigen::Translation3d(0, -0.08, 0);
 }
 
-// The housing: a ball beside the palm's wrist end, off the wrist's axis, in the hand's frame at the start, where it stays.
-const amb::test::Sphere kHousing{{0.035, 0.06, 0.0}, 0.018};
+// The housing: a ball beside the palm's wrist end, off the wrist's axis, in the hand's frame at the start,
+// where it stays.
+amb::test::Scene housing_scene() {
+    amb::test::Scene housing;
+    housing.add(amb::test::Sphere{{0.035, 0.06, 0.0}, 0.018});
+    return housing;
+}
+
+// How many of the model's surfels, in the hand's frame at the start (the model's frame is the first
+// frame's camera frame), satisfy counted(p).
+template <class Counted>
+int count_surfels_in_hand_frame(amb::host::HandTracker &tracker, Counted counted) {
+    const Eigen::Isometry3d T_hand_model = T_cam_hand(0).inverse();
+    int n = 0;
+    for (int32_t i = 0; i < amb_surfel_model_count(tracker.model()); ++i)
+        n += counted(T_hand_model *
+                     Eigen::Map<const Eigen::Vector3f>(amb_surfel_model_positions(tracker.model()) + 3 * i).cast<double>());
+    return n;
+}
 
 class FakeCamera : public amb::host::Camera {
 public:
@@ -68,9 +85,7 @@ public:
         scene.add(amb::test::Plane{{0, 0, 1}, 1.2});  // a wall behind
         rendering_ = scene.render(intrinsics(), T_cam_hand(world_.wrist) * Eigen::Isometry3d::Identity(), 0.00137, ++frames_);
         if (world_.housing) {
-            amb::test::Scene housing;
-            housing.add(kHousing);
-            const amb::test::Rendering still = housing.render(intrinsics(), T_cam_hand(0), 0.00137, frames_);
+            const amb::test::Rendering still = housing_scene().render(intrinsics(), T_cam_hand(0), 0.00137, frames_);
             for (std::size_t i = 0; i < still.depth_mm.size(); ++i)
                 if (still.depth_mm[i] > 0 && (rendering_.depth_mm[i] == 0 || still.depth_mm[i] < rendering_.depth_mm[i])) {
                     rendering_.depth_mm[i] = still.depth_mm[i];
@@ -171,18 +186,15 @@ TEST(BuildHandModel, RemovesWhatTheWristDoesNotTurn) {
         EXPECT_EQ(report.lost_frames, 0);
         removed = report.left_behind;
         const amb::test::Scene hand = amb::test::hand_like_object();
-        const Eigen::Isometry3d T_hand_model = T_cam_hand(0).inverse();
-        int off_hand = 0;
-        for (int32_t i = 0; i < amb_surfel_model_count(t->model()); ++i)
-            off_hand += hand.distance_to_surface(T_hand_model * Eigen::Map<const Eigen::Vector3f>(
-                                                     amb_surfel_model_positions(t->model()) + 3 * i).cast<double>()) > 0.005;
-        return off_hand;
+        return count_surfels_in_hand_frame(*t, [&](const Eigen::Vector3d &p) { return hand.distance_to_surface(p) > 0.005; });
     };
     int removed_off = -1, removed_on = -1;
     const int kept_by_thesis = off_hand_surfels(0.0, removed_off), kept = off_hand_surfels(0.003, removed_on);
     EXPECT_EQ(removed_off, 0);
     EXPECT_GT(kept_by_thesis, 1000) << "the housing is in the hand's box";
     EXPECT_GT(removed_on, 0);
+    RecordProperty("off_hand_surfels_thesis", std::to_string(kept_by_thesis));
+    RecordProperty("off_hand_surfels_with_votes", std::to_string(kept));
     // What is made in the last degrees of the turn back has moved too little since to show it stayed.
     EXPECT_LT(kept, kept_by_thesis / 5) << kept << " of " << kept_by_thesis << " surfels off the hand left";
     FakeWorld world;
@@ -209,18 +221,11 @@ TEST(RemoveWhatStaysBehind, TurnsTheDistalJointWithinItsLimitsAndRemovesThePartT
     build.left_behind_tolerance_m = 0.0;
     amb::host::BuildHandModelReport built;
     ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), build, built));
-    amb::test::Scene housing;
-    housing.add(kHousing);
-    const amb::test::Scene hand = amb::test::hand_like_object();
+    const amb::test::Scene housing = housing_scene(), hand = amb::test::hand_like_object();
     auto on_housing = [&] {
-        const Eigen::Isometry3d T_hand_model = T_cam_hand(0).inverse();
-        int n = 0;
-        for (int32_t i = 0; i < amb_surfel_model_count(t->model()); ++i) {
-            const Eigen::Vector3d p = T_hand_model *
-                Eigen::Map<const Eigen::Vector3f>(amb_surfel_model_positions(t->model()) + 3 * i).cast<double>();
-            n += housing.distance_to_surface(p) < 0.002 && hand.distance_to_surface(p) > 0.005;
-        }
-        return n;
+        return count_surfels_in_hand_frame(*t, [&](const Eigen::Vector3d &p) {
+            return housing.distance_to_surface(p) < 0.002 && hand.distance_to_surface(p) > 0.005;
+        });
     };
     // (The copies of the housing made at other angles of the wrist turn lie off it in the model: they are
     // not where it stays, and these turns cannot show them staying there.)
@@ -238,6 +243,8 @@ TEST(RemoveWhatStaysBehind, TurnsTheDistalJointWithinItsLimitsAndRemovesThePartT
     EXPECT_NEAR(world.widest, 0.6, config.arrived_rad) << "0.6 down; up only to 0.25, the limit less the margin";
     EXPECT_NEAR(world.wrist, 0.0, 1e-9) << "and back";
     const int after = on_housing();
+    RecordProperty("housing_surfels_before", std::to_string(before));
+    RecordProperty("housing_surfels_after", std::to_string(after));
     EXPECT_LT(after, before / 2) << after << " of " << before << " housing surfels left";
 
     config.joints = {{1, 0.3, -0.5}};

@@ -1,9 +1,9 @@
 """The second arm, a UR5 on the table before a fixed Kinect (robots/ur5), identified with the project's
 tracker against the simulator's truth: IdentifyKinematics sweeps its six joints at the eval's speed and
 every axis comes out where it is. Two parts of the pipeline carry this arm: the hand model's build removes
-the wrist 2 housing, which the wrist turn does not turn (left there, it holds the wrist's tracked turn
-0.66 degrees off its axis), and the axis fit takes the joints' angles from their readings (with the tracked
-rotations' angles the long levers turn a 1.6% short turn of the shoulder lift into 10 mm off its axis)."""
+the wrist 2 housing, which the wrist turn does not turn (left there, it tilts the wrist's tracked turn off
+its axis), and the axis fit takes the joints' angles from their readings (with the tracked rotations' angles
+the long levers turn a slightly short tracked turn of the shoulder lift into millimetres off its axis)."""
 from pathlib import Path
 
 import numpy as np
