@@ -1,11 +1,6 @@
-// host.cpp: the hand-finding behaviours of firmware_host (Sec. 4.2.1-4.2.2) run from Python, over a Robot and
-// a Camera that Python implements (the harness's simulated robot) or that C++ does (amb_core.Camera: the
-// OpenNI2 camera, openni2.cpp).
-//
-// A Python robot has joint_count(), joint_name(j), command_positions(targets, speeds) (raising on a refused
-// command), read_positions() -> (positions, time_s) and wait_until_settled(timeout_s) -> bool; a Python
-// camera has intrinsics() -> (fx, fy, cx, cy, width, height) and grab() -> (rgb uint8 (h, w, 3), time_s,
-// index). The behaviours run with the GIL held, since they call back into Python on every frame.
+// host.cpp: the hand-finding behaviours of firmware_host (Sec. 4.2.1-4.2.2) run from Python over a Robot
+// and a Camera (python_devices.hpp), configured by a robot description's [behaviours] tables as the chain
+// configures them (chain/layer_configs.hpp), with the maps behind their answers for the figures.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -14,8 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "amb/host/robot_config.hpp"
+#include "behaviour_settings.hpp"
 #include "centre_hand.hpp"
+#include "layer_configs.hpp"
 #include "locate_hand_with_wave.hpp"
+#include "python_devices.hpp"
 
 namespace py = pybind11;
 
@@ -24,137 +23,21 @@ namespace {
 
 using host::Status;
 
-Status python_failure(const char *what, const ::py::error_already_set &e) {
-    return Status::error(Status::Code::device_error, std::string(what) + ": " + e.what());
-}
-
-class PythonRobot : public host::Robot {
-public:
-    explicit PythonRobot(::py::object impl) : impl_(std::move(impl)) {}
-    std::size_t joint_count() const override { return impl_.attr("joint_count")().cast<std::size_t>(); }
-    std::string joint_name(std::size_t joint) const override { return impl_.attr("joint_name")(joint).cast<std::string>(); }
-    Status command_positions(const double *targets, const double *speeds) override {
-        const std::size_t n = joint_count();
-        try {
-            impl_.attr("command_positions")(std::vector<double>(targets, targets + n), std::vector<double>(speeds, speeds + n));
-        } catch (const ::py::error_already_set &e) {
-            return Status::error(Status::Code::out_of_limits, std::string("command refused: ") + e.what());
-        }
-        return Status::ok();
-    }
-    Status read_positions(double *positions, double *time_s) override {
-        try {
-            const ::py::tuple read = impl_.attr("read_positions")();
-            const auto values = read[0].cast<std::vector<double>>();
-            std::copy(values.begin(), values.end(), positions);
-            *time_s = read[1].cast<double>();
-        } catch (const ::py::error_already_set &e) {
-            return python_failure("read_positions", e);
-        }
-        return Status::ok();
-    }
-    Status wait_until_settled(double timeout_s) override {
-        try {
-            if (impl_.attr("wait_until_settled")(timeout_s).cast<bool>()) return Status::ok();
-        } catch (const ::py::error_already_set &e) {
-            return python_failure("wait_until_settled", e);
-        }
-        return Status::error(Status::Code::timeout, "the joints did not settle");
-    }
-
-private:
-    ::py::object impl_;
-};
-
-// The robot a behaviour drives: one built in C++ (an amb_core.Robot such as SimulatedEposRobot, epos.cpp)
-// as it is, any other object through PythonRobot.
-class RobotArgument {
-public:
-    explicit RobotArgument(::py::object robot) {
-        if (::py::isinstance<host::Robot>(robot)) native_ = robot.cast<host::Robot *>();
-        else python_ = std::make_unique<PythonRobot>(std::move(robot));
-    }
-    host::Robot &robot() { return native_ ? *native_ : *python_; }
-
-private:
-    host::Robot *native_ = nullptr;
-    std::unique_ptr<PythonRobot> python_;
-};
-
-class PythonCamera : public host::Camera {
-public:
-    explicit PythonCamera(::py::object impl) : impl_(std::move(impl)) {
-        const auto k = impl_.attr("intrinsics")().cast<std::tuple<double, double, double, double, int, int>>();
-        intrinsics_ = {std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k), std::get<4>(k), std::get<5>(k)};
-    }
-    amb_intrinsics intrinsics() const override { return intrinsics_; }
-    Status grab(host::Frame &frame, double) override {
-        try {
-            const ::py::tuple grabbed = impl_.attr("grab")();
-            rgb_ = grabbed[0].cast<::py::array_t<std::uint8_t, ::py::array::c_style | ::py::array::forcecast>>();
-            if (rgb_.ndim() != 3 || rgb_.shape(0) != intrinsics_.height || rgb_.shape(1) != intrinsics_.width || rgb_.shape(2) != 3)
-                return Status::error(Status::Code::device_error, "grab: rgb must be (height, width, 3) uint8");
-            frame.rgb = rgb_.data();
-            frame.depth_mm = nullptr;
-            frame.width = intrinsics_.width;
-            frame.height = intrinsics_.height;
-            frame.time_s = grabbed[1].cast<double>();
-            frame.index = grabbed[2].cast<std::uint64_t>();
-        } catch (const ::py::error_already_set &e) {
-            return python_failure("grab", e);
-        }
-        return Status::ok();
-    }
-    std::uint64_t dropped_frames() const override { return 0; }
-
-private:
-    ::py::object impl_;
-    amb_intrinsics intrinsics_{};
-    ::py::array_t<std::uint8_t> rgb_;  // keeps the pixels of the latest frame alive
-};
-
-// The camera a behaviour sees: one built in C++ (an amb_core.Camera such as OpenNI2Camera) as it is, any
-// other object through PythonCamera.
-class CameraArgument {
-public:
-    explicit CameraArgument(::py::object camera) {
-        if (::py::isinstance<host::Camera>(camera)) native_ = camera.cast<host::Camera *>();
-        else python_ = std::make_unique<PythonCamera>(std::move(camera));
-    }
-    host::Camera &camera() { return native_ ? *native_ : *python_; }
-
-private:
-    host::Camera *native_ = nullptr;
-    std::unique_ptr<PythonCamera> python_;
-};
-
 void check(const Status &status) {
     if (!status) throw std::runtime_error(status.message());
 }
 
-// The configuration from keyword values: the robot's limits and speeds, the wave, the centring joints.
-host::LocateHandConfig locate_config(host::Camera &camera, const ::py::dict &c) {
-    host::LocateHandConfig config;
-    config.episode.camera = camera.intrinsics();
-    config.episode.camera_rate_hz = c["camera_rate_hz"].cast<double>();
-    for (const auto &range : c["limits"].cast<std::vector<std::pair<double, double>>>())
-        config.episode.limits.push_back({range.first, range.second});
-    config.episode.max_speeds_rad_s = c["max_speeds_rad_s"].cast<std::vector<double>>();
-    config.episode.search_radius_px = c["search_radius_px"].cast<int>();
-    config.episode.subpixel = c["subpixel"].cast<bool>() ? AMB_FLOW_SUBPIXEL_EQUIANGULAR : AMB_FLOW_SUBPIXEL_NONE;
-    config.episode.still_margin = c["still_margin"].cast<int>();
-    config.episode.lambda_hand = c["lambda_hand"].cast<double>();
-    config.episode.normalise_brightness = c["normalise_brightness"].cast<bool>();
-    config.episode.smoothing_frames = c["smoothing_frames"].cast<int>();
-    config.wave.joint = c["wave_joint"].cast<std::size_t>();
-    config.wave.amplitude_rad = c["amplitude_rad"].cast<double>();
-    config.wave.frequency_hz = c["frequency_hz"].cast<double>();
-    config.wave.cycles = c["cycles"].cast<double>();
-    config.wave.hold_s = c["hold_s"].cast<double>();
-    config.wave.settle_s = c["settle_s"].cast<double>();
-    config.second_frequency_hz = c["second_frequency_hz"].cast<double>();
-    config.second_amplitude_rad = c["second_amplitude_rad"].cast<double>();
-    return config;
+// The robot description and its behaviour settings with overrides (TOML text) merged over them.
+struct Described {
+    host::RobotConfig robot;
+    host::BehaviourSettings settings;
+};
+
+Described described(const std::string &robot_file, const std::string &overrides) {
+    Described d;
+    check(host::load_robot_config(robot_file, d.robot));
+    check(host::read_behaviour_settings(d.robot, overrides, d.settings));
+    return d;
 }
 
 const char *outcome_name(host::HandLocationOutcome outcome) {
@@ -201,46 +84,40 @@ const char *outcome_name(host::HandLocationOutcome outcome) {
 void bind_host(::py::module_ &m) {
     ::py::class_<host::Camera>(m, "Camera", "A camera implemented in C++ (firmware_host/include/amb/host/camera.hpp)");
 
-    m.def("locate_hand_with_wave", [](::py::object robot, ::py::object camera, const ::py::dict &config) {
+    m.def("locate_hand_with_wave", [](::py::object robot, ::py::object camera, const std::string &robot_file,
+                                      const std::string &overrides) {
         RobotArgument r(robot);
         CameraArgument camera_argument(camera);
         host::Camera &c = camera_argument.camera();
+        const Described d = described(robot_file, overrides);
         std::unique_ptr<host::LocateHandWithWave> locate;
-        check(host::LocateHandWithWave::create(locate_config(c, config), locate));
+        check(host::LocateHandWithWave::create(host::locate_hand_config(d.robot, c.intrinsics(), d.settings.find_hand), locate));
         host::HandLocation location;
         check(locate->locate(r.robot(), c, location));
         return location_dict(location);
-    }, ::py::arg("robot"), ::py::arg("camera"), ::py::arg("config"),
-       "LocateHandWithWave (Sec. 4.2.1) over a Python robot and camera; a dict of the outcome, box and NCC maps");
+    }, ::py::arg("robot"), ::py::arg("camera"), ::py::arg("robot_file"), ::py::arg("overrides") = "",
+       "LocateHandWithWave (Sec. 4.2.1) as the robot description configures it; a dict of the outcome, box and NCC maps");
 
-    m.def("centre_hand", [](::py::object robot, ::py::object camera, const ::py::dict &config) {
+    m.def("centre_hand", [](::py::object robot, ::py::object camera, const std::string &robot_file,
+                            const std::string &overrides) {
         RobotArgument r(robot);
         CameraArgument camera_argument(camera);
         host::Camera &c = camera_argument.camera();
-        host::CentreHandConfig centre;
-        centre.locate = locate_config(c, config);
-        centre.jacobian.camera = c.intrinsics();
-        centre.jacobian.joints = config["centring_joints"].cast<std::vector<std::size_t>>();
-        centre.jacobian.limits = centre.locate.episode.limits;
-        centre.jacobian.max_speeds_rad_s = centre.locate.episode.max_speeds_rad_s;
-        centre.jacobian.step_rad = config["exploratory_step_rad"].cast<double>();
-        centre.gain = config["gain"].cast<double>();
-        centre.epsilon_hand_px = config["epsilon_hand_px"].cast<double>();
-        centre.max_iterations = config["max_iterations"].cast<int>();
+        const Described d = described(robot_file, overrides);
         std::unique_ptr<host::CentreHand> behaviour;
-        check(host::CentreHand::create(centre, behaviour));
+        check(host::CentreHand::create(host::centre_hand_config(d.robot, c.intrinsics(), d.settings), behaviour));
         host::CentringResult result;
         check(behaviour->run(r.robot(), c, result));
-        ::py::dict d;
-        d["centred"] = result.centred;
-        d["reason"] = result.reason;
+        ::py::dict out;
+        out["centred"] = result.centred;
+        out["reason"] = result.reason;
         ::py::list path;
         for (const auto &location : result.locations) path.append(location_dict(location));
-        d["locations"] = path;
-        d["iterations"] = result.iterations.size();
-        return d;
-    }, ::py::arg("robot"), ::py::arg("camera"), ::py::arg("config"),
-       "CentreHand (Algorithm 1) over a Python robot and camera; the dict has every location of the centring path");
+        out["locations"] = path;
+        out["iterations"] = result.iterations.size();
+        return out;
+    }, ::py::arg("robot"), ::py::arg("camera"), ::py::arg("robot_file"), ::py::arg("overrides") = "",
+       "CentreHand (Algorithm 1) as the robot description configures it; the dict has every location of the centring path");
 }
 
 }  // namespace amb::py

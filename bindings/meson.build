@@ -21,9 +21,11 @@ if py.found() and pybind11_dep.found()
     'box.cpp',
     'box_exploration.cpp',
     'host.cpp',
+    'python_devices.cpp',
+    'chain.cpp',
     'epos.cpp',
     openni2_bindings['sources'],
-    dependencies: [libcore_dep, host_behaviours_dep, pybind11_dep, py.dependency(), host_registration_dep] +
+    dependencies: [libcore_dep, host_chain_dep, pybind11_dep, py.dependency(), host_registration_dep] +
       host_box_bindings_deps + openni2_bindings['deps'],
     override_options: ['cpp_rtti=true'],
     install: true)

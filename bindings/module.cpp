@@ -16,6 +16,7 @@ void bind_kinematics(::py::module_ &m);
 void bind_identify_kinematics(::py::module_ &m);
 void bind_flow(::py::module_ &m);
 void bind_host(::py::module_ &m);
+void bind_chain(::py::module_ &m);
 void bind_epos(::py::module_ &m);
 void bind_optim(::py::module_ &m);
 void bind_box(::py::module_ &m);
@@ -55,6 +56,7 @@ PYBIND11_MODULE(amb_core, m) {
     amb::py::bind_identify_kinematics(m);
     amb::py::bind_flow(m);
     amb::py::bind_host(m);
+    amb::py::bind_chain(m);
     amb::py::bind_epos(m);
     amb::py::bind_optim(m);
     amb::py::bind_box(m);

@@ -55,6 +55,7 @@ subdir('openni2')
 subdir('models')
 subdir('registration')
 subdir('behaviours')
+subdir('chain')
 subdir('box')
 
 subdir('app')

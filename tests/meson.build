@@ -77,4 +77,5 @@ if gtest_dep.found()
   subdir('cpp/libcore/box')
   subdir('cpp/firmware_host/box')
   subdir('cpp/behaviours/hand_finding')
+  subdir('cpp/chain')
 endif

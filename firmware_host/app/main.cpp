@@ -15,6 +15,8 @@ constexpr Command commands[] = {
     {"model", "check|export MODEL.json", "check a kinematic model; write its URDF and DH table", run_model},
 #ifdef AMB_HOST_WITH_OPENNI2
     {"record", "URI OUT.oni", "record depth and colour from an OpenNI2 device into an .oni", run_record},
+    {"run", "--robot FILE --can IFACE ...", "build the models: the chain of layers on the robot (amb-host run --help)",
+     run_run},
 #endif
 };
 

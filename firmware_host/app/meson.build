@@ -4,6 +4,7 @@ amb_host = executable('amb-host',
   'can_command.cpp',
   'config_command.cpp',
   host_app_sources,
+  openni2_enabled ? ['run_command.cpp', 'served_camera.cpp'] : [],
   cpp_args: ['-DAMB_HOST_VERSION="' + meson.project_version() + '"'],
-  dependencies: [firmware_host_dep, host_app_deps],
+  dependencies: [firmware_host_dep, host_chain_dep, host_app_deps],
   install: true)

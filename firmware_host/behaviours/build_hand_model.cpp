@@ -13,7 +13,9 @@ namespace {
 // How a turn moves one joint: at what speed, when it has arrived, how long to wait for a frame and for how
 // many frames at most.
 struct TurnSpeed {
-    double speed_rad_s, arrived_rad, frame_timeout_s;
+    double speed_rad_s;
+    const std::vector<double> &max_speeds_rad_s;  // empty: speed_rad_s for every joint
+    double arrived_rad, frame_timeout_s;
     int max_frames;
 };
 
@@ -25,6 +27,8 @@ Status turn_tracking(Robot &robot, Camera &camera, HandTracker &tracker, const s
                      Frame &frame, OnTracked on_tracked) {
     std::vector<double> target = start, speeds(start.size(), how.speed_rad_s), reading(start.size());
     target[joint] = target_angle;
+    for (std::size_t j = 0; j < how.max_speeds_rad_s.size() && j < speeds.size(); ++j)
+        speeds[j] = std::min(speeds[j], how.max_speeds_rad_s[j]);
     if (Status s = robot.command_positions(target.data(), speeds.data()); !s) return s;
     for (int turn_frames = 0;; ++turn_frames) {
         if (turn_frames >= how.max_frames)
@@ -54,8 +58,10 @@ Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, cons
     if (config.wrist_joint >= joints)
         return Status::error(Status::Code::invalid_argument, "wrist_joint " + std::to_string(config.wrist_joint) +
                                                                  " is not one of the robot's " + std::to_string(joints) + " joints");
-    if (!(config.turn_rad > 0) || !(config.speed_rad_s > 0) || !(config.arrived_rad > 0))
-        return Status::error(Status::Code::invalid_argument, "turn_rad, speed_rad_s and arrived_rad must be > 0");
+    if (!(config.turn_rad > 0) || !(config.speed_rad_s > 0) || !(config.arrived_rad > 0) ||
+        !(config.limit_margin_rad >= 0) || !(config.limits.lower_rad < config.limits.upper_rad))
+        return Status::error(Status::Code::invalid_argument,
+                             "turn_rad, speed_rad_s and arrived_rad must be > 0, limit_margin_rad >= 0, limits lower < upper");
     if (!(config.left_behind_tolerance_m >= 0) || !std::isfinite(config.left_behind_tolerance_m))
         return Status::error(Status::Code::invalid_argument, "left_behind_tolerance_m must be >= 0");
     const bool remove_left_behind = config.left_behind_tolerance_m > 0;
@@ -67,7 +73,8 @@ Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, cons
     if (Status s = tracker.start(frame, hand_rect); !s) return s;
     const double first_time = frame.time_s;
     report.frames = 1;
-    const TurnSpeed how{config.speed_rad_s, config.arrived_rad, config.frame_timeout_s, config.max_frames};
+    const TurnSpeed how{config.speed_rad_s, config.max_speeds_rad_s, config.arrived_rad, config.frame_timeout_s,
+                        config.max_frames};
     auto vote_and_merge = [&](const Frame &tracked) {
         if (remove_left_behind) {
             if (Status s = tracker.observe_left_behind(tracked, config.left_behind_tolerance_m); !s) return s;
@@ -76,7 +83,14 @@ Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, cons
         return tracker.merge_if_turned(merged);
     };
     const double wrist = start[config.wrist_joint];
-    for (const double target_angle : {wrist + config.turn_rad, wrist - config.turn_rad, wrist}) {
+    const double up = std::min(wrist + config.turn_rad, config.limits.upper_rad - config.limit_margin_rad);
+    const double down = std::max(wrist - config.turn_rad, config.limits.lower_rad + config.limit_margin_rad);
+    if (!(up > wrist) || !(down < wrist))
+        return Status::error(Status::Code::out_of_limits,
+                             robot.joint_name(config.wrist_joint) + " at " + std::to_string(wrist) +
+                                 " has no room to turn within its limits less " +
+                                 std::to_string(config.limit_margin_rad));
+    for (const double target_angle : {up, down, wrist}) {
         if (Status s = turn_tracking(robot, camera, tracker, start, config.wrist_joint, target_angle, how, report.frames,
                                      report.lost_frames, frame, vote_and_merge);
             !s)
@@ -102,7 +116,8 @@ Status remove_what_stays_behind(Robot &robot, Camera &camera, HandTracker &track
         !(config.limit_margin_rad >= 0) || config.rounds < 1)
         return Status::error(Status::Code::invalid_argument,
                              "turn_rad, speed_rad_s, arrived_rad and tolerance_m must be > 0, limit_margin_rad >= 0, rounds >= 1");
-    const TurnSpeed how{config.speed_rad_s, config.arrived_rad, config.frame_timeout_s, config.max_frames};
+    const TurnSpeed how{config.speed_rad_s, config.max_speeds_rad_s, config.arrived_rad, config.frame_timeout_s,
+                        config.max_frames};
     auto vote = [&](const Frame &tracked) { return tracker.observe_left_behind(tracked, config.tolerance_m); };
     std::vector<double> start(joints);
     Frame frame;

@@ -2,7 +2,8 @@
 //
 // BuildHandModel starts from the centred pose with the hand's 2D box: it makes the first frame the model,
 // then turns the wrist slowly to +turn, to -turn and back (2 x turn of the wrist seen, a frame about every
-// degree at the default speed), tracking every frame and merging every phi_model. Beyond the thesis, every
+// degree at the default speed), each way stopping limit_margin_rad short of the wrist's limits, tracking
+// every frame and merging every phi_model. Beyond the thesis, every
 // tracked frame also counts, per surfel, whether it stayed where it was seen when made or followed the hand
 // (HandTracker::observe_left_behind), and at the end the surfels shown staying go: what the hand's box held
 // that the wrist does not turn (a wrist housing, the background). Only the wrist moves; the robot refuses
@@ -24,6 +25,7 @@
 
 #include "amb/host/camera.hpp"
 #include "amb/host/robot.hpp"
+#include "amb/host/robot_config.hpp"
 #include "hand_pose_source.hpp"
 #include "hand_tracker.hpp"
 
@@ -31,8 +33,11 @@ namespace amb::host {
 
 struct BuildHandModelConfig {
     std::size_t wrist_joint = 0;           // the joint that turns the hand in front of the camera
-    double turn_rad = 3.14159265358979323846 / 2;  // each way from the centred pose
+    JointRange limits{-3.14159265358979323846, 3.14159265358979323846};  // the wrist's (before homing: exploratory)
+    double turn_rad = 3.14159265358979323846 / 2;  // each way from the centred pose ...
+    double limit_margin_rad = 0.05;        // ... stopping this short of the limits
     double speed_rad_s = 0.52;             // about a degree per frame at 30 Hz
+    std::vector<double> max_speeds_rad_s;  // every joint's; the held joints' commands ask no more (empty: speed_rad_s)
     double arrived_rad = 0.002;            // the wrist is at its target within this
     double frame_timeout_s = 1.0;
     int max_frames = 5000;                 // a turn gives up after this many frames
@@ -60,6 +65,7 @@ struct DistalTurnsConfig {
     double turn_rad = 0.35;           // each way from the current reading ...
     double limit_margin_rad = 0.05;   // ... stopping this short of the limits
     double speed_rad_s = 0.52;
+    std::vector<double> max_speeds_rad_s;  // as BuildHandModelConfig's
     double arrived_rad = 0.002;
     double frame_timeout_s = 1.0;
     int max_frames = 5000;            // per turn

@@ -16,12 +16,13 @@ Status CentreHand::create(const CentreHandConfig &config, std::unique_ptr<Centre
     return Status::ok();
 }
 
-Status CentreHand::run(Robot &robot, Camera &camera, CentringResult &result) {
+Status CentreHand::run(Robot &robot, Camera &camera, CentringResult &result, const HandLocation *located) {
     result = CentringResult();
     const amb_intrinsics &k = config_.jacobian.camera;
     const double centre_u = k.cx, centre_v = k.cy;  // x_c
     HandLocation location;
-    if (Status s = locate_->locate(robot, camera, location); !s) return s;
+    if (located) location = *located;
+    else if (Status s = locate_->locate(robot, camera, location); !s) return s;
     result.locations.push_back(location);
     for (int iteration = 0;; ++iteration) {
         if (location.outcome != HandLocationOutcome::found) {

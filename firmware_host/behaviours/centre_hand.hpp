@@ -39,7 +39,9 @@ struct CentringResult {
 class CentreHand {
 public:
     static Status create(const CentreHandConfig &config, std::unique_ptr<CentreHand> &out);
-    Status run(Robot &robot, Camera &camera, CentringResult &result);
+    // located: the hand's location at the robot's current pose when it is known already (the chain's
+    // find_hand layer); otherwise the loop starts with LocateHandWithWave, as Algorithm 1 does.
+    Status run(Robot &robot, Camera &camera, CentringResult &result, const HandLocation *located = nullptr);
 
 private:
     explicit CentreHand(const CentreHandConfig &config) : config_(config) {}

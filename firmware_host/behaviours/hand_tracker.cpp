@@ -107,6 +107,52 @@ Status HandTracker::start(const Frame &frame, const amb_pixel_rect &hand_rect) {
     return Status::ok();
 }
 
+Status HandTracker::restore(const SurfelModelData &surfels, const HandTrackerPose &pose) {
+    const std::size_t n = surfels.size();
+    if (n == 0 || surfels.positions.size() != 3 * n || surfels.normals.size() != 3 * n ||
+        surfels.colours.size() != 3 * n || surfels.confirmations.size() != n)
+        return Status::error(Status::Code::invalid_argument, "the saved hand model has no surfels or arrays of different lengths");
+    if (n > static_cast<std::size_t>(config_.surfels.capacity))
+        return Status::error(Status::Code::invalid_argument, "the saved hand model has " + std::to_string(n) +
+                                                                 " surfels, more than the capacity " +
+                                                                 std::to_string(config_.surfels.capacity));
+    const int status = amb_surfel_model_set(model_.handle, static_cast<int32_t>(n), surfels.positions.data(),
+                                            surfels.normals.data(), surfels.radii.data(), surfels.colours.data(),
+                                            surfels.confirmations.data());
+    if (status != AMB_OK) return libcore_failure("surfel model", status, amb_surfel_model_last_error(model_.handle));
+    T_cam_model_ = at_last_merge_ = amb::transform_from_row_major(pose.T_cam_model.data());
+    T_model_box_ = amb::transform_from_row_major(pose.T_model_box.data());
+    T_model_hand_ = amb::transform_from_row_major(pose.T_model_hand.data());
+    for (int k = 0; k < 3; ++k) box_.half_size_m[k] = pose.box_half_size_m[k];
+    merges_ = 0;
+    started_ = true;
+    return Status::ok();
+}
+
+HandTrackerPose HandTracker::pose() const {
+    HandTrackerPose pose;
+    amb::transform_to_row_major(T_cam_model_, pose.T_cam_model.data());
+    amb::transform_to_row_major(T_model_box_, pose.T_model_box.data());
+    amb::transform_to_row_major(T_model_hand_, pose.T_model_hand.data());
+    for (int k = 0; k < 3; ++k) pose.box_half_size_m[k] = box_.half_size_m[k];
+    return pose;
+}
+
+SurfelModelData HandTracker::surfels() const {
+    SurfelModelData out;
+    const std::size_t n = static_cast<std::size_t>(amb_surfel_model_count(model_.handle));
+    const float *p = amb_surfel_model_positions(model_.handle), *nm = amb_surfel_model_normals(model_.handle);
+    const float *r = amb_surfel_model_radii(model_.handle);
+    const std::uint8_t *c = amb_surfel_model_colours(model_.handle);
+    const std::int32_t *k = amb_surfel_model_confirmations(model_.handle);
+    out.positions.assign(p, p + 3 * n);
+    out.normals.assign(nm, nm + 3 * n);
+    out.radii.assign(r, r + n);
+    out.colours.assign(c, c + 3 * n);
+    out.confirmations.assign(k, k + n);
+    return out;
+}
+
 Status HandTracker::track(const Frame &frame, HandObservation &observation) {
     if (!started_) return Status::error(Status::Code::invalid_argument, "track before start");
     // Sec. 4.2.3: the box moves with the tracked hand.

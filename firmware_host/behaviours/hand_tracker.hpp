@@ -12,12 +12,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <memory>
 
 #include "amb/amb.h"
 #include "amb/host/camera.hpp"
 #include "hand_pose_source.hpp"
 #include "libcore_component.hpp"
+#include "point_cloud_ply.hpp"
 
 namespace amb::host {
 
@@ -31,6 +33,15 @@ struct HandTrackerConfig {
     double near_margin_m = 0.01;  // ... less this margin
 };
 
+// What a saved model needs besides its surfels for tracking to carry on (the models folder's
+// hand_model.json): the model's pose in the camera, the 3D box and the hand frame in the model's frame.
+struct HandTrackerPose {
+    std::array<double, 16> T_cam_model{};  // row-major, as every pose here
+    std::array<double, 16> T_model_box{};
+    std::array<double, 16> T_model_hand{};
+    std::array<double, 3> box_half_size_m{};
+};
+
 // The configuration measured best by amb eval hand-model and amb eval tracking, for a camera.
 HandTrackerConfig hand_tracker_defaults(const amb_intrinsics &camera, double min_depth_m, double max_depth_m);
 
@@ -39,6 +50,11 @@ public:
     static Status make(const HandTrackerConfig &config, std::unique_ptr<HandTracker> &out);
 
     Status start(const Frame &frame, const amb_pixel_rect &hand_rect);
+    // A model built before (its surfels, and pose() as it was then) instead of start().
+    Status restore(const SurfelModelData &surfels, const HandTrackerPose &pose);
+    HandTrackerPose pose() const;
+    // The surfels, for writing the model.
+    SurfelModelData surfels() const;
     // observation.visible is false when the hand is lost; the pose is then kept.
     Status track(const Frame &frame, HandObservation &observation);
     Status merge_if_turned(bool &merged);

@@ -77,6 +77,9 @@ public:
     void set_homing_offsets(const std::vector<double> &offsets_rad) { safety_.set_homed(offsets_rad); }
     bool homed() const { return safety_.homed(); }
 
+    // Halts every joint with a quick stop now, as a fault does (a stop request, a signal); nothing moves
+    // again until recover().
+    void quick_stop(const std::string &reason) { halt(reason); }
     bool halted() const { return safety_.halted(); }
     const std::string &halt_reason() const { return safety_.halt_reason(); }
     const EposRobotStatistics &statistics() const { return stats_; }

@@ -1,4 +1,5 @@
-# The kinematic model's files (Sec. 4.2.4.3): JSON, DH table, URDF; and amb-host's `model` command.
+# The models' files: the kinematic model (Sec. 4.2.4.3) as JSON, DH table and URDF, point clouds and the
+# hand's surfel model (Sec. 4.2.3.2) as PLY; and amb-host's `model` command.
 nlohmann_json_dep = dependency('nlohmann_json')
 
 host_models_lib = static_library('ambhost_models',
@@ -6,6 +7,7 @@ host_models_lib = static_library('ambhost_models',
   'dh_table.cpp',
   'kinematic_model.cpp',
   'model_json.cpp',
+  'point_cloud_ply.cpp',
   'urdf.cpp',
   dependencies: [firmware_host_dep, nlohmann_json_dep])
 

@@ -56,11 +56,11 @@ def start_epos_robot(world):
 class EposSimCamera(SimCamera):
     """The world's Kinect for a behaviour over the EPOS robot: waiting for a frame serves the bus."""
 
-    def __init__(self, world, robot):
-        super().__init__(world)
+    def __init__(self, world, robot, depth=True):
+        super().__init__(world, depth)
         self.robot = robot
 
     def grab(self):
         self.robot.run_until(self.robot.now_s() + 1.0 / self.camera.rate_hz)
-        self.last = self.world.capture()
-        return self.last.rgb, self.last.time, self.last.index
+        self.last = self.world.capture(depth=self.depth)
+        return self.last.rgb, self.last.depth_mm, self.last.time, self.last.index

@@ -1,13 +1,16 @@
-"""Seeded scenes for the hand-finding evals: a random start pose of the arm where the hand is in view,
-with or without distractors (a periodic slider, a pendulum, a wandering person-sized box, flicker)."""
+"""Seeded scenes for the hand-finding evals and the chain: a random start pose of the arm where the hand is
+in view (the joints that centre the hand, as the robot description's [behaviours.centre] names them, each
+spread about the description's start pose), with or without distractors (a periodic slider, a pendulum, a
+wandering person-sized box, flicker)."""
 from dataclasses import dataclass
 
 import numpy as np
 
+from amb_harness.behaviours import behaviour_settings
 from amb_harness.robot_description import exploratory_limits
 from amb_harness.sim import SceneOptions, SimWorld
 
-ARM_SPREAD_RAD = 0.25      # each shoulder and elbow joint within this of the description's start pose
+ARM_SPREAD_RAD = 0.25      # each centring joint within this of the description's start pose
 MIN_HAND_PIXELS = 2500     # the hand must show at least this much of itself ...
 MARGIN_PX = 24             # ... and its bounding box stay this far inside the image
 ATTEMPTS = 50
@@ -45,8 +48,7 @@ def make_scene(description, seed, distractors):
     else:
         scene = SceneOptions()
     start = np.array(description.start_positions_rad)
-    arm = [i for i, j in enumerate(description.joints) if j.name in
-           ("shoulder_flexion", "shoulder_abduction", "shoulder_rotation", "elbow_flexion")]
+    arm = [description.joint_names.index(name) for name in behaviour_settings(description)["centre"]["joints"]]
     camera = description.camera
     for _ in range(ATTEMPTS):
         pose = start.copy()

@@ -17,25 +17,26 @@ class RecordingCamera(SimCamera):
     its first `capacity` grabs."""
 
     def __init__(self, world, capacity):
-        super().__init__(world)
+        super().__init__(world, depth=False)
         self.capacity = capacity
         self.grey = []
         self.times = []
 
     def grab(self):
         import amb_core
-        rgb, time_s, index = super().grab()
+        rgb, depth, time_s, index = super().grab()
         if len(self.grey) < self.capacity:
             self.grey.append(amb_core.grey_from_rgb(rgb))
             self.times.append(time_s)
-        return rgb, time_s, index
+        return rgb, depth, time_s, index
 
 
-def episode_capacity(config):
-    """Enough grabs for the first wave episode of behaviour_config `config`: one before the wave, then one
-    per camera period through the hold, the wave and the settling, with room to spare."""
-    seconds = config["hold_s"] + config["cycles"] / config["frequency_hz"] + config["settle_s"]
-    return int(np.ceil(seconds * config["camera_rate_hz"])) + 8
+def episode_capacity(find_hand, rate_hz):
+    """Enough grabs for the first wave episode of the find_hand settings (behaviours.behaviour_settings) at
+    the camera's rate: one before the wave, then one per camera period through the hold, the wave and the
+    settling, with room to spare."""
+    seconds = find_hand["hold_s"] + find_hand["cycles"] / find_hand["frequency_hz"] + find_hand["settle_s"]
+    return int(np.ceil(seconds * rate_hz)) + 8
 
 
 @dataclass
@@ -52,9 +53,9 @@ class ReplayedEpisode:
 
 
 def replay_first_episode(config, camera, location):
-    """The first episode of a LocateHandWithWave result (`location`, with behaviour_config `config`) from the
-    grey images `camera` (a RecordingCamera) kept, through BlockFlow and WaveDetector as the behaviour ran
-    them."""
+    """The first episode of a LocateHandWithWave result (`location`, with the find_hand settings `config`)
+    from the grey images `camera` (a RecordingCamera) kept, through BlockFlow and WaveDetector as the
+    behaviour ran them."""
     import amb_core
     episode = location["episodes"][0]
     grabs = episode["frames"] + 1

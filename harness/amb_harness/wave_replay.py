@@ -28,7 +28,7 @@ from amb_harness.fixtures.writer import FixtureWriter
 from amb_harness.paths import ROOT
 from amb_harness.robot_description import load_robot_description
 from amb_harness.sim import SimWorld
-from amb_harness.sim_robot import SimCamera, SimRobot, behaviour_config
+from amb_harness.sim_robot import SimCamera, SimRobot
 
 CALLS_FILE = "robot_calls.json"
 # OpenNI2 stamps frames in whole microseconds from the first: the wave's targets (Eq. 4.1, A 2 pi f at most a
@@ -71,7 +71,7 @@ class RecordingCamera(SimCamera):
         self.world.advance(1.0 / self.camera.rate_hz)
         self.last = self.world.capture()
         self.writer.add_frame(self.last, self.world.frame_truth())
-        return self.last.rgb, self.last.time, self.last.index
+        return self.last.rgb, self.last.depth_mm, self.last.time, self.last.index
 
 
 def record_wave_search(scene, folder, description=None):
@@ -83,7 +83,7 @@ def record_wave_search(scene, folder, description=None):
     try:
         with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
             robot, camera = RecordingRobot(world, writer), RecordingCamera(world, writer)
-            location = amb_core.locate_hand_with_wave(robot, camera, behaviour_config(description))
+            location = amb_core.locate_hand_with_wave(robot, camera, str(description.path))
             robot_truth, duration = world.robot_truth(), world.time
     except BaseException:
         writer.abandon()
@@ -147,7 +147,7 @@ class FixtureCamera:
             raise RuntimeError(f"{self.fixture.path.name}: the recording ended after frame {self.next}")
         frame = self.fixture.frame(self.next)
         self.next += 1
-        return frame.rgb, frame.time_s, frame.index + 1
+        return frame.rgb, frame.depth_mm, frame.time_s, frame.index + 1
 
 
 def replay_wave_search(folder, openni2=False):
@@ -160,7 +160,7 @@ def replay_wave_search(folder, openni2=False):
         camera = amb_core.OpenNI2Camera(f"amb-fixture:{Path(folder).resolve()}", playback_speed=-1.0)
     else:
         camera = FixtureCamera(fixture)
-    location = amb_core.locate_hand_with_wave(robot, camera, behaviour_config(description))
+    location = amb_core.locate_hand_with_wave(robot, camera, str(description.path))
     return location, len(robot.calls) - robot.next
 
 

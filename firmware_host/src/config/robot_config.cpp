@@ -237,6 +237,16 @@ void read_joint(KeyReader &r, const toml::table &t, std::size_t index, JointConf
         r.fail(where + ".gear_ratio", "with encoder_counts_per_rev gives more ticks than an int32 position holds");
 }
 
+// The [behaviours] tables are the chain's to check (chain/behaviour_settings.hpp); here they are kept as text.
+void keep_behaviours(KeyReader &r, const toml::table &root, std::string &text) {
+    if (r.failed() || !root.contains("behaviours")) return;
+    const toml::table *behaviours = r.table(root, "behaviours");
+    if (!behaviours) return;
+    std::ostringstream out;
+    out << *behaviours;
+    text = out.str();
+}
+
 void read_joints(KeyReader &r, const toml::table &root, std::vector<JointConfig> &joints) {
     if (r.failed()) return;
     const toml::node *node = root.get("joint");
@@ -287,6 +297,7 @@ Status parse_robot_config(std::string_view text, const std::string &file, RobotC
     read_camera(r, root, config.camera);
     read_joints(r, root, config.joints);
     find_wrist_joint(r, wrist_name, config);
+    keep_behaviours(r, root, config.behaviours_toml);
     return status;
 }
 

@@ -10,7 +10,8 @@ from amb_harness.figures.hand_finding import draw_centring_paths, draw_ncc_map, 
 from amb_harness.hand_scenes import box_iou, hand_box, make_scene
 from amb_harness.robot_description import load_robot_description
 from amb_harness.sim import SimWorld
-from amb_harness.sim_robot import SimRobot, behaviour_config
+from amb_harness.behaviours import behaviour_settings
+from amb_harness.sim_robot import SimRobot
 from amb_harness.wave_recording import RecordingCamera, episode_capacity
 
 TITLE = "find and centre the hand"
@@ -20,13 +21,13 @@ SCENE_SEED = 2          # a scene with a sliding box, a pendulum and flickering 
 def run(context):
     import amb_core
     description = load_robot_description()
-    config = behaviour_config(description)
+    config = behaviour_settings(description)["find_hand"]
     scene = make_scene(description, SCENE_SEED, distractors=True)
     started = time.perf_counter()
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
         truth_at_start = hand_box(world.frame_truth().hand_mask)
-        camera = RecordingCamera(world, episode_capacity(config))
-        result = amb_core.centre_hand(SimRobot(world), camera, config)
+        camera = RecordingCamera(world, episode_capacity(config, description.camera.rate_hz))
+        result = amb_core.centre_hand(SimRobot(world), camera, str(description.path))
         path = path_of(result, world)
         last_image = amb_core.grey_from_rgb(camera.last.rgb)
     elapsed = time.perf_counter() - started

@@ -1,8 +1,8 @@
 """amb eval centre: CentreHand (Algorithm 1, Sec. 4.2.2) from seeded random start poses with the hand in view.
 
 success: the true hand centre (of the rendered hand mask's bounding box) ends within 10 px of the image
-centre within 3 iterations of Algorithm 1. Every command is checked against the exploratory joint limits
-(Sec. 5.1.1). AMB_CENTRE_SCENES sets the number of start poses (100); the scenes run in parallel
+centre within 3 iterations of Algorithm 1. The simulated robot refuses (and counts) every command outside
+the exploratory joint limits (Sec. 5.1.1). AMB_CENTRE_SCENES sets the number of start poses (100); the scenes run in parallel
 (amb_harness.scene_pool). The thesis brought the hand within 20 px in 3 steps from 6 starts (Sec. 4.3.1).
 """
 import os
@@ -10,10 +10,10 @@ import os
 import numpy as np
 
 from amb_harness.hand_scenes import hand_box, make_scene
-from amb_harness.robot_description import exploratory_limits, load_robot_description
+from amb_harness.robot_description import load_robot_description
 from amb_harness.scene_pool import run_scenes
 from amb_harness.sim import SimWorld
-from amb_harness.sim_robot import SimCamera, SimRobot, behaviour_config
+from amb_harness.sim_robot import SimCamera, SimRobot
 
 DESCRIPTION = "CentreHand (Algorithm 1) from random visible start poses: success within 10 px in 3 iterations"
 SUCCESS_PX = 10.0
@@ -25,14 +25,12 @@ def centre_in(description, scene):
     centre at the end (pixels; inf when the hand left the view), and the commands outside the limits."""
     import amb_core
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
-        robot, camera = SimRobot(world), SimCamera(world)
-        result = amb_core.centre_hand(robot, camera, behaviour_config(description, max_iterations=MAX_ITERATIONS))
+        robot, camera = SimRobot(world), SimCamera(world, depth=False)
+        result = amb_core.centre_hand(robot, camera, str(description.path), f"[centre]\nmax_iterations = {MAX_ITERATIONS}")
         box = hand_box(world.frame_truth().hand_mask)
         c = description.camera
         error = np.hypot(0.5 * (box[0] + box[2]) - c.cx, 0.5 * (box[1] + box[3]) - c.cy) if box else np.inf
-        limits = np.array([exploratory_limits(j) for j in description.joints])
-        outside = sum(int(np.any(t < limits[:, 0] - 1e-12) or np.any(t > limits[:, 1] + 1e-12)) for t in robot.commands)
-        return result, float(error), outside + robot.refused
+        return result, float(error), robot.refused
 
 
 def scene_outcome(job):

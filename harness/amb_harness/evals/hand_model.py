@@ -17,68 +17,26 @@ d_max study of Fig. 4.7, rms_mm per cell (the recording replayed through each se
 import time
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from amb_harness.hand_model_pipeline import THESIS_METHOD, build_from_recording, record_wrist_turn, rotation_angle_deg
+from amb_harness.metrics.surfel_model import MESH_SAMPLES, model_against_mesh, sample_mesh, seen_mask
 from amb_harness.paths import BUILD
 from amb_harness.robot_description import load_robot_description
 
 DESCRIPTION = "hand surfel model: RMS distance from the true hand mesh (Sec. 4.3.3), the phi_model x d_max study"
 
 MODEL_FILE = BUILD / "results" / "hand_model.ply"
-MESH_SAMPLES = 20000
-VISIBLE_TOLERANCE_M = 0.003
-COVERED_WITHIN_M = 0.003
 PHI_MODEL_DEG = (1.0, 5.0, 10.0)
 D_MAX_M = (0.005, 0.01, 0.02)
 CONFIRMING = dict(confirm_count=2, confirm_merges=3)
 EROSION_RADII_PX = (0, 1, 2)
 
 
-def sample_mesh(vertices, faces, count, rng):
-    """Points uniformly distributed over the triangles' area."""
-    a, b, c = (vertices[faces[:, k]] for k in range(3))
-    areas = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
-    chosen = rng.choice(len(faces), size=count, p=areas / areas.sum())
-    r1, r2 = rng.random(count), rng.random(count)
-    s = np.sqrt(r1)
-    return (1 - s)[:, None] * a[chosen] + (s * (1 - r2))[:, None] * b[chosen] + (s * r2)[:, None] * c[chosen]
-
-
-def seen_mask(samples_hand, frames, camera, every=3):
-    """Which samples (hand frame) some frame saw: in the image and not behind the noise-free depth there."""
-    seen = np.zeros(len(samples_hand), bool)
-    homogeneous = np.c_[samples_hand, np.ones(len(samples_hand))]
-    for frame in frames[::every]:
-        p = homogeneous @ frame.T_cam_hand.T
-        z = p[:, 2]
-        u = np.rint(camera.fx * p[:, 0] / z + camera.cx).astype(int)
-        v = np.rint(camera.fy * p[:, 1] / z + camera.cy).astype(int)
-        inside = (z > 0) & (u >= 0) & (v >= 0) & (u < camera.width) & (v < camera.height)
-        depth = np.zeros(len(z))
-        depth[inside] = frame.depth_noise_free_m[v[inside], u[inside]]
-        seen |= inside & (depth > 0) & (np.abs(depth - z) < VISIBLE_TOLERANCE_M)
-    return seen
-
-
-def distances_to_discs(points, centres, normals, radii, neighbours=4):
-    """Distance from each point to the nearest of the discs (centre, normal, radius) among its nearest centres."""
-    _, index = cKDTree(centres).query(points, k=neighbours)
-    offset = points[:, None, :] - centres[index]
-    along = np.einsum("ijk,ijk->ij", offset, normals[index])
-    across = np.linalg.norm(offset - along[..., None] * normals[index], axis=2)
-    beyond = np.maximum(across - radii[index], 0.0)
-    return np.sqrt(along ** 2 + beyond ** 2).min(axis=1)
-
-
 def assess(tracker, frames, samples_hand, seen):
     """rms_mm and coverage of a built model, and the tracking error at the last frame."""
     T_hand_model = np.linalg.inv(frames[0].T_cam_hand)  # the model frame is the first frame's camera frame
-    centres = tracker.positions @ T_hand_model[:3, :3].T + T_hand_model[:3, 3]
-    normals = tracker.normals @ T_hand_model[:3, :3].T
-    d = distances_to_discs(samples_hand[seen], centres, normals, tracker.radii)
     truth = frames[-1].T_cam_hand @ T_hand_model
-    return {"rms_mm": float(1000 * np.sqrt(np.mean(d ** 2))), "coverage": float(np.mean(d < COVERED_WITHIN_M)),
+    return {**model_against_mesh(tracker.positions, tracker.normals, tracker.radii, T_hand_model, samples_hand[seen]),
             "surfels": int(tracker.surfels), "merges": tracker.merges,
             "drift_mm": float(1000 * np.linalg.norm(truth[:3, 3] - tracker.T_cam_model[:3, 3])),
             "drift_deg": rotation_angle_deg(truth[:3, :3].T @ tracker.T_cam_model[:3, :3])}
@@ -93,7 +51,7 @@ def measure(options):
         hand = world.robot_truth()
     rng = np.random.default_rng(options.seed)
     samples = sample_mesh(hand["hand_vertices"], hand["hand_faces"], MESH_SAMPLES, rng)
-    seen = seen_mask(samples, frames, camera)
+    seen = seen_mask(samples, [(f.T_cam_hand, f.depth_noise_free_m) for f in frames[::3]], camera)
 
     started = time.perf_counter()
     tracker, poses = build_from_recording(camera, rect, frames)

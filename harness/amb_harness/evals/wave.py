@@ -13,7 +13,7 @@ from amb_harness.hand_scenes import box_iou, hand_box, make_scene
 from amb_harness.robot_description import load_robot_description
 from amb_harness.scene_pool import run_scenes
 from amb_harness.sim import SimWorld
-from amb_harness.sim_robot import SimCamera, SimRobot, behaviour_config
+from amb_harness.sim_robot import SimCamera, SimRobot
 
 DESCRIPTION = "LocateHandWithWave on seeded scenes (half with distractors): success, false positives, IoU"
 SUCCESS_IOU = 0.5
@@ -25,8 +25,8 @@ def locate_in(description, scene):
     end, and how many commands the world refused."""
     import amb_core
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
-        robot, camera = SimRobot(world), SimCamera(world)
-        result = amb_core.locate_hand_with_wave(robot, camera, behaviour_config(description))
+        robot, camera = SimRobot(world), SimCamera(world, depth=False)
+        result = amb_core.locate_hand_with_wave(robot, camera, str(description.path))
         truth = hand_box(world.frame_truth().hand_mask)
         return result, truth, robot.refused
 

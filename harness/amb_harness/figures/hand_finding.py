@@ -16,7 +16,8 @@ from amb_harness.hand_scenes import hand_box, make_scene
 from amb_harness.robot_description import load_robot_description
 from amb_harness.scene_pool import run_scenes
 from amb_harness.sim import SimWorld
-from amb_harness.sim_robot import SimCamera, SimRobot, behaviour_config
+from amb_harness.behaviours import behaviour_settings
+from amb_harness.sim_robot import SimCamera, SimRobot
 from amb_harness.wave_recording import RecordingCamera, episode_capacity, replay_first_episode
 
 EPISODE_SEED = 2                        # a scene with a sliding box, a pendulum and flicker
@@ -31,7 +32,7 @@ def draw(out_dir):
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     description = load_robot_description()
-    config = behaviour_config(description)
+    config = behaviour_settings(description)["find_hand"]
     location, replay, truth = record_location(description, config, EPISODE_SEED)
     paths = run_scenes(centring_path, [(None, seed) for seed in PATH_SEEDS], "figure 4.11")
     written = [out_dir / "fig_4_1_flow_field.png", out_dir / "fig_4_2_ncc_against_delay.png",
@@ -49,8 +50,8 @@ def record_location(description, config, seed):
     import amb_core
     scene = make_scene(description, seed, distractors=True)
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
-        camera = RecordingCamera(world, episode_capacity(config))
-        location = amb_core.locate_hand_with_wave(SimRobot(world), camera, config)
+        camera = RecordingCamera(world, episode_capacity(config, description.camera.rate_hz))
+        location = amb_core.locate_hand_with_wave(SimRobot(world), camera, str(description.path))
         truth = hand_box(world.frame_truth().hand_mask)
     if location["outcome"] != "found":
         raise RuntimeError(f"figure scene {seed}: the hand was not found: {location['reason']}")
@@ -65,7 +66,7 @@ def centring_path(job):
     description = load_robot_description(robot)
     scene = make_scene(description, seed, distractors=False)
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
-        result = amb_core.centre_hand(SimRobot(world), SimCamera(world), behaviour_config(description))
+        result = amb_core.centre_hand(SimRobot(world), SimCamera(world, depth=False), str(description.path))
         return path_of(result, world)
 
 

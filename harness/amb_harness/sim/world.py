@@ -8,6 +8,10 @@ frame_truth() gives the hand's pose and mask and the joint angles at the current
 
 Everything random (offsets, noise, distractors) is drawn from `seed`: the same seed and the same calls
 give the same frames bit for bit. Call close() (or use `with`) to free the renderer.
+
+The truth is for scoring only: every call that reads it (true_positions, render_noise_free, frame_truth,
+truth_at, robot_truth) counts in truth_reads, so an eval can show that a run of the robot's behaviours
+read none of it.
 """
 import math
 import numbers
@@ -54,6 +58,7 @@ class SimWorld:
         self._depth_noise_free = np.empty((camera.height, camera.width), np.float32)
         self._posed_time = self._rendered_time = None
         self._frame_index = 0
+        self.truth_reads = 0
 
     # -- the robot, as its controllers see it -------------------------------------------------------
     def command(self, targets_rad, max_speeds_rad_s=None):
@@ -73,6 +78,7 @@ class SimWorld:
         return self._profiles.measured(self.time)
 
     def true_positions(self):
+        self.truth_reads += 1
         return self._profiles.true(self.time)
 
     def is_settled(self):
@@ -93,12 +99,14 @@ class SimWorld:
     def render_noise_free(self):
         """The rendered colour (uint8) and depth (float32 metres, 0 where nothing is) at the current
         time, before the Kinect's noise; the arrays are the world's and change with the next render."""
+        self.truth_reads += 1
         self._render_noise_free()
         return self._rgb_noise_free, self._depth_noise_free
 
     # -- ground truth ------------------------------------------------------------------------------
     def frame_truth(self):
         """The truth at the current time (that of the last capture when called right after it)."""
+        self.truth_reads += 1
         self._render_noise_free()
         T_base_cam = self._pose_of(self._camera_body)
         T_cam_hand = np.linalg.inv(T_base_cam) @ self._pose_of(self._hand_body)
@@ -113,6 +121,7 @@ class SimWorld:
         and axis (unit direction and a point, metres; a prismatic joint's point is where its slide is
         anchored) in the camera frame with all joints at zero, and T_base_cam there; the hand mesh
         (vertices in the hand frame, triangle faces) as rendered."""
+        self.truth_reads += 1
         zero_pose = mujoco.MjData(self.model)
         mujoco.mj_kinematics(self.model, zero_pose)
         T_base_cam = self._pose_of(self._camera_body, zero_pose)
@@ -127,6 +136,22 @@ class SimWorld:
                 "joint_axis_directions": directions, "joint_axis_points": points,
                 "T_base_cam_zero": T_base_cam,
                 "hand_vertices": vertices, "hand_faces": faces}
+
+    def truth_at(self, time, joints_true):
+        """The hand's pose in the camera (4x4) and the noise-free depth (float32 metres, a copy) with the
+        joints at joints_true and the distractors where they were at `time`: the truth of a frame taken
+        earlier, from the readings the robot had then and the homing offsets (scoring after a run). The
+        world's own state is left as it was."""
+        self.truth_reads += 1
+        self.data.qpos[self._qpos_addresses] = joints_true
+        self._distractors.place(self.model, self.data, time)
+        mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_camlight(self.model, self.data)
+        T_cam_hand = np.linalg.inv(self._pose_of(self._camera_body, self.data)) @ self._pose_of(self._hand_body, self.data)
+        self._camera.render(self.data, self._rgb_noise_free, self._depth_noise_free)
+        depth = self._depth_noise_free.copy()
+        self._posed_time = self._rendered_time = None  # the next call poses the world at its own time again
+        return T_cam_hand, depth
 
     def close(self):
         self._camera.close()
@@ -148,7 +173,7 @@ class SimWorld:
         """Puts the joints, distractors and lights where they are at the current time."""
         if self._posed_time == self.time:
             return
-        self.data.qpos[self._qpos_addresses] = self.true_positions()
+        self.data.qpos[self._qpos_addresses] = self._profiles.true(self.time)
         self._distractors.place(self.model, self.data, self.time)
         mujoco.mj_kinematics(self.model, self.data)
         mujoco.mj_camlight(self.model, self.data)

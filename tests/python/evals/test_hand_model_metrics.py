@@ -4,7 +4,8 @@ import pytest
 
 from scipy.spatial.transform import Rotation
 
-from amb_harness.evals import hand_model, tracking
+from amb_harness.evals import tracking
+from amb_harness.metrics import surfel_model
 from amb_harness.hand_model_pipeline import RecordedFrame, tracking_errors
 
 
@@ -15,7 +16,7 @@ def test_distance_to_a_disc_is_along_its_normal_inside_and_to_its_rim_outside():
     points = np.array([[0.05, 0.0, 0.02],    # above the disc: its height
                        [0.3, 0.0, 0.0],      # in its plane, 0.2 beyond the rim
                        [0.3, 0.0, 0.4]])     # beyond the rim and above: Pythagoras
-    d = hand_model.distances_to_discs(points, centres, normals, radii, neighbours=2)
+    d = surfel_model.distances_to_discs(points, centres, normals, radii, neighbours=2)
     np.testing.assert_allclose(d, [0.02, 0.2, np.hypot(0.2, 0.4)], atol=1e-12)
 
 
@@ -23,7 +24,7 @@ def test_mesh_samples_are_uniform_over_the_area():
     # Two triangles of unequal area: (0,0)-(1,0)-(1,1) and (0,0)-(1,1)-(0,3).
     vertices = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 3, 0]], float)
     faces = np.array([[0, 1, 2], [0, 2, 3]])
-    samples = hand_model.sample_mesh(vertices, faces, 200000, np.random.default_rng(0))
+    samples = surfel_model.sample_mesh(vertices, faces, 200000, np.random.default_rng(0))
     in_first = np.mean(samples[:, 1] <= samples[:, 0])  # below the diagonal y = x
     assert in_first == pytest.approx(0.5 / 2.0, abs=0.005)  # areas 0.5 and 1.5
     assert np.all(samples[:, 2] == 0)

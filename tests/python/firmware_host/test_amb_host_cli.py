@@ -40,7 +40,7 @@ def test_config_check_summarises_the_bert_description(amb_host, repo_root):
     assert [float(v) for v in elbow[6:10]] == [0.0, 2.3, 0.0, 2.22]
 
 
-@pytest.mark.parametrize("robot", ["bert", "bert_rail", "ur5"])
+@pytest.mark.parametrize("robot", ["bert", "bert_rail", "ur5", "iiwa14"])
 def test_config_check_agrees_with_the_harness_reader(amb_host, repo_root, robot):
     """Both readers of the same file: types, units, limits and encoder resolution joint by joint."""
     pytest.importorskip("mujoco")

@@ -11,7 +11,7 @@ from amb_harness.epos_sim_robot import EposSimCamera, WorldJoints, start_epos_ro
 from amb_harness.hand_scenes import box_iou, hand_box, make_scene  # noqa: E402
 from amb_harness.robot_description import load_robot_description  # noqa: E402
 from amb_harness.sim import SimWorld  # noqa: E402
-from amb_harness.sim_robot import SimCamera, SimRobot, behaviour_config  # noqa: E402
+from amb_harness.sim_robot import SimCamera, SimRobot  # noqa: E402
 
 WAVE_SCENE_SEED = 5
 
@@ -31,7 +31,7 @@ def test_a_move_over_the_bus_moves_the_world_joint_in_the_buses_time(description
         assert world.time == pytest.approx(robot.now_s(), abs=1e-12) and world.time > 0
         start, _ = robot.read_positions()
         assert start == pytest.approx(world.measured_positions(), abs=1e-4)
-        wrist = behaviour_config(description)["wave_joint"]
+        wrist = description.joint_names.index("wrist_flexion")
         target = np.array(start)
         target[wrist] += 0.1
         before = robot.statistics()
@@ -83,10 +83,10 @@ def locate(description, scene, over_epos):
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
         if over_epos:
             robot = start_epos_robot(world)
-            camera = EposSimCamera(world, robot)
+            camera = EposSimCamera(world, robot, depth=False)
         else:
-            robot, camera = SimRobot(world), SimCamera(world)
-        result = amb_core.locate_hand_with_wave(robot, camera, behaviour_config(description))
+            robot, camera = SimRobot(world), SimCamera(world, depth=False)
+        result = amb_core.locate_hand_with_wave(robot, camera, str(description.path))
         truth = hand_box(world.frame_truth().hand_mask)
         statistics = robot.statistics() if over_epos else None
         return result, truth, statistics

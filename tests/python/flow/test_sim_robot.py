@@ -1,5 +1,5 @@
 """The simulated robot and camera the hand-finding behaviours run over: time moves only by grabbing and
-settling, and a command outside the limits is refused, counted, and moves nothing."""
+settling, and a command outside the exploratory limits is refused, counted, and moves nothing."""
 import numpy as np
 import pytest
 
@@ -7,7 +7,8 @@ pytest.importorskip("mujoco")
 
 from amb_harness.robot_description import load_robot_description  # noqa: E402
 from amb_harness.sim import JointLimitError, SimWorld  # noqa: E402
-from amb_harness.sim_robot import SimCamera, SimRobot, behaviour_config  # noqa: E402
+from amb_harness.robot_description import exploratory_limits  # noqa: E402
+from amb_harness.sim_robot import SimCamera, SimRobot  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -18,12 +19,13 @@ def description():
 def test_grab_advances_one_camera_period_and_settling_reaches_the_target(description):
     with SimWorld(description, seed=3) as world:
         robot, camera = SimRobot(world), SimCamera(world)
-        rgb, time_s, _ = camera.grab()
+        rgb, depth, time_s, _ = camera.grab()
         assert rgb.shape == (description.camera.height, description.camera.width, 3)
+        assert depth.shape == rgb.shape[:2] and depth.dtype == np.uint16
         assert time_s == pytest.approx(1.0 / description.camera.rate_hz)
         positions, _ = robot.read_positions()
         target = np.array(positions)
-        wrist = behaviour_config(description)["wave_joint"]
+        wrist = description.joint_names.index("wrist_flexion")
         target[wrist] += 0.1
         robot.command_positions(target.tolist(), [j.max_speed_rad_s for j in description.joints])
         assert robot.wait_until_settled(5.0)
@@ -31,24 +33,14 @@ def test_grab_advances_one_camera_period_and_settling_reaches_the_target(descrip
         assert world.time > time_s
 
 
-def test_a_command_outside_the_limits_is_refused_and_counted(description):
+def test_a_command_outside_the_exploratory_limits_is_refused_and_counted(description):
     with SimWorld(description, seed=3) as world:
         robot = SimRobot(world)
         before, _ = robot.read_positions()
         target = np.array(before)
-        target[0] = description.joints[0].upper_rad + 0.1
-        with pytest.raises(JointLimitError):
+        target[0] = exploratory_limits(description.joints[0])[1] + 0.01  # inside the joint's full range
+        with pytest.raises(JointLimitError, match="neck_pan.*exploratory"):
             robot.command_positions(target.tolist(), [j.max_speed_rad_s for j in description.joints])
         assert robot.refused == 1 and robot.commands == []
         robot.wait_until_settled(1.0)
         assert robot.read_positions()[0] == pytest.approx(before)
-
-
-def test_the_behaviour_configuration_stays_within_the_exploratory_limits(description):
-    config = behaviour_config(description)
-    for joint, (lower, upper) in zip(description.joints, config["limits"]):
-        assert joint.lower_rad <= lower <= 0.0 <= upper <= joint.upper_rad
-    wrist = description.joints[config["wave_joint"]]
-    # Eq. 4.1's peak speed and acceleration within the wrist's limits.
-    assert 2 * np.pi * config["amplitude_rad"] * config["frequency_hz"] <= wrist.max_speed_rad_s
-    assert (2 * np.pi * config["frequency_hz"]) ** 2 * config["amplitude_rad"] <= wrist.max_accel_rad_s2

@@ -76,6 +76,8 @@ struct RobotConfig {
     std::vector<JointConfig> joints;  // kinematic order
     std::size_t wrist_joint = 0;      // [robot] wrist_joint, revolute: turns the hand in front of the camera
                                       // while the hand model is built (BuildHandModelConfig::wrist_joint)
+    std::string behaviours_toml;      // the [behaviours] tables as TOML text ("" when the file has none),
+                                      // read by read_behaviour_settings (chain/behaviour_settings.hpp)
 
     // The index of the joint with this name, or -1.
     int joint_index(std::string_view joint_name) const;

@@ -213,10 +213,16 @@ Status read_surfel_ply(const std::string &path, SurfelModelData &model) {
 }
 
 Status write_surfel_ply(const std::string &path, const SurfelModelData &model) {
+    std::string bytes;
+    if (Status s = surfel_ply_bytes(model, path, bytes); !s) return s;
+    return write_file_atomically(path, bytes);
+}
+
+Status surfel_ply_bytes(const SurfelModelData &model, const std::string &what, std::string &bytes) {
     const std::size_t n = model.size();
     if (model.positions.size() != 3 * n || model.normals.size() != 3 * n || model.colours.size() != 3 * n ||
         model.confirmations.size() != n)
-        return Status::error(Status::Code::invalid_argument, path + ": the surfel arrays have different lengths");
+        return Status::error(Status::Code::invalid_argument, what + ": the surfel arrays have different lengths");
     std::ostringstream out;
     out << "ply\nformat binary_little_endian 1.0\n"
            "comment amb surfel model (Sec. 4.2.3.2): metres, unit normals, confidence = observations merged\n"
@@ -224,7 +230,7 @@ Status write_surfel_ply(const std::string &path, const SurfelModelData &model) {
         << "property float x\nproperty float y\nproperty float z\n"
            "property float nx\nproperty float ny\nproperty float nz\nproperty float radius\n"
            "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty int confidence\nend_header\n";
-    std::string bytes = out.str();
+    bytes = out.str();
     const std::size_t header = bytes.size();
     const std::size_t row = 7 * sizeof(float) + 3 + sizeof(std::int32_t);
     bytes.resize(header + n * row);
@@ -238,7 +244,7 @@ Status write_surfel_ply(const std::string &path, const SurfelModelData &model) {
         std::memcpy(at, &model.colours[3 * i], 3), at += 3;
         std::memcpy(at, &model.confirmations[i], sizeof(std::int32_t)), at += sizeof(std::int32_t);
     }
-    return write_file_atomically(path, bytes);
+    return Status::ok();
 }
 
 }  // namespace amb::host

@@ -33,5 +33,7 @@ struct SurfelModelData {
 Status read_point_cloud_ply(const std::string &path, PointCloud &cloud);
 Status read_surfel_ply(const std::string &path, SurfelModelData &model);
 Status write_surfel_ply(const std::string &path, const SurfelModelData &model);
+// The bytes write_surfel_ply writes; what names the model in a message.
+Status surfel_ply_bytes(const SurfelModelData &model, const std::string &what, std::string &bytes);
 
 }  // namespace amb::host

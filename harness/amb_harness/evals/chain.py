@@ -1,0 +1,76 @@
+"""amb eval chain: the whole chain, find_hand -> centre -> hand_model -> kinematics, on seeded simulated
+worlds, each layer fed only by the ones before it (firmware_host/chain through amb_core; runs/chain.py).
+
+AMB_CHAIN_WORLDS sets the number of worlds (20), half with the wave eval's distractors; they run in
+parallel (amb_harness.scene_pool). Each world's models folder is kept in build/results/chain/. Metrics
+(medians over the worlds whose chain finished, unless said otherwise):
+  chain_success_rate          the worlds whose chain finished every layer
+  failures_by_layer           {layer: {reason: worlds}}
+  truth_reads_during_chain    reads of the world's truth while any chain ran (all worlds): must be 0
+  commands_outside_limits     commands the robot refused as outside the exploratory limits (all worlds)
+  rms_mm_median               the hand model against the true mesh (metrics/surfel_model.py)
+  axis_dir_err_deg_max_median, axis_pos_err_mm_max_median   each world's worst axis (metrics/chain.py)
+  pred_err_mm_p95_median      the 95th percentile of each world's grid prediction errors
+  robot_time_s_median         robot time of the whole chain (all worlds that finished)
+  urdf_accepted_by_check_urdf every finished world's URDF (None where check_urdf is missing)
+"""
+import os
+from collections import Counter, defaultdict
+
+import numpy as np
+
+from amb_harness.measurement import RESULTS
+from amb_harness.metrics.chain import score_chain
+from amb_harness.runs.chain import run_chain
+from amb_harness.scene_pool import run_scenes
+
+DESCRIPTION = "the chain wave -> centre -> hand model -> kinematics on seeded worlds: success, model errors"
+WORLDS = 20
+
+
+def world_outcome(job):
+    """One world of the eval, job = (robot description path or None, seed, with distractors)."""
+    robot_file, seed, distractors = job
+    run = run_chain(robot_file, seed, distractors, RESULTS / "chain" / f"world-{seed}", score=score_chain)
+    return {"seed": seed, "distractors": distractors, "ok": run.result["ok"],
+            "failed_layer": run.result["failed_layer"], "reason": run.result["reason"],
+            "truth_reads": run.truth_reads_during_chain, "refused": run.refused_commands,
+            "robot_time_s": run.robot_time_s, "wall_time_s": run.wall_time_s, **run.scores}
+
+
+def median(outcomes, key):
+    values = [o[key] for o in outcomes if o.get(key) is not None]
+    return float(np.median(values)) if values else None
+
+
+def measure(options):
+    from amb_harness.robot_description import DEFAULT_ROBOT
+    robot_file = str(options.robot or DEFAULT_ROBOT)
+    worlds = int(os.environ.get("AMB_CHAIN_WORLDS", str(WORLDS)))
+    jobs = [(robot_file, options.seed * 100003 + 70000 + i, i % 2 == 1) for i in range(worlds)]
+    outcomes = run_scenes(world_outcome, jobs, "eval chain")
+    finished = [o for o in outcomes if o["ok"]]
+    failures = defaultdict(Counter)
+    for o in outcomes:
+        if not o["ok"]:
+            failures[o["failed_layer"]][o["reason"]] += 1
+    urdf = [o.get("urdf_accepted_by_check_urdf") for o in finished]
+    metrics = {
+        "robot": robot_file,
+        "worlds": worlds,
+        "worlds_with_distractors": sum(o["distractors"] for o in outcomes),
+        "chain_success_rate": len(finished) / worlds,
+        "failures_by_layer": {layer: dict(reasons) for layer, reasons in failures.items()},
+        "truth_reads_during_chain": sum(o["truth_reads"] for o in outcomes),
+        "commands_outside_limits": sum(o["refused"] for o in outcomes),
+        "rms_mm_median": median(finished, "rms_mm"),
+        "coverage_median": median(finished, "coverage"),
+        "axis_dir_err_deg_max_median": median(finished, "axis_dir_err_deg_max"),
+        "axis_pos_err_mm_max_median": median(finished, "axis_pos_err_mm_max"),
+        "pred_err_mm_p95_median": median(finished, "pred_err_mm_p95"),
+        "robot_time_s_median": median(finished, "robot_time_s"),
+        "wall_time_s_median": median(outcomes, "wall_time_s"),
+        "urdf_accepted_by_check_urdf": all(urdf) if urdf and None not in urdf else None,
+        "worst_world": max(finished, key=lambda o: o.get("axis_pos_err_mm_max") or 0.0)["seed"] if finished else None,
+    }
+    return {"metrics": metrics, "peers": {}}

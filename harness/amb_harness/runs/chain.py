@@ -1,0 +1,88 @@
+"""One run of the chain on the simulated robot: firmware_host's chain (through amb_core) over SimRobot and
+a camera that notes each frame's time and joint readings, in a seeded world; the world's truth is read
+only once the chain is done (truth_reads_during_chain counts any read before).
+
+The noted readings are the robot's own; with the homing offsets (read afterwards) they give the true joint
+angles of every frame, so the scoring can render what each frame saw (SimWorld.truth_at)."""
+import json
+import shutil
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from amb_harness.hand_scenes import make_scene
+from amb_harness.robot_description import load_robot_description
+from amb_harness.sim import SimWorld
+from amb_harness.sim_robot import SimCamera, SimRobot
+
+
+class NotingCamera(SimCamera):
+    """A SimCamera that notes (time, joint readings) of every frame it serves."""
+
+    def __init__(self, world):
+        super().__init__(world)
+        self.noted = []
+
+    def grab(self):
+        grabbed = super().grab()
+        self.noted.append((self.last.time, self.world.measured_positions()))
+        return grabbed
+
+
+@dataclass
+class ChainRun:
+    robot_file: str
+    seed: int
+    distractors: bool
+    folder: Path
+    result: dict                  # amb_core.run_chain's: ok, failed_layer, reason, records
+    truth_reads_during_chain: int
+    refused_commands: int
+    wall_time_s: float
+    scores: dict = field(default_factory=dict)
+
+    @property
+    def records(self):
+        return {record["layer"]: record for record in self.result["records"]}
+
+    @property
+    def robot_time_s(self):
+        return sum(record["robot_time_s"] for record in self.result["records"] if not record["reused"])
+
+
+def run_chain(robot_file, seed, distractors, folder, layers=(), overrides="", score=None, progress=None):
+    """The chain in the world of seed (a start pose with the hand in view, distractors or not, as the wave
+    eval draws them) into folder (emptied first); score(run, world, camera), when given, fills run.scores
+    with the world still open."""
+    import amb_core
+    description = load_robot_description(robot_file)
+    scene = make_scene(description, seed, distractors)
+    folder = Path(folder)
+    shutil.rmtree(folder, ignore_errors=True)
+    with SimWorld(description, seed=seed, scene=scene.scene, start_positions=scene.start_positions) as world:
+        robot, camera = SimRobot(world), NotingCamera(world)
+        reads_before = world.truth_reads
+        started = time.perf_counter()
+        result = amb_core.run_chain(robot, camera, str(description.path), str(folder), list(layers),
+                                    overrides=overrides, progress=progress)
+        run = ChainRun(str(description.path), seed, distractors, folder, result, world.truth_reads - reads_before,
+                       robot.refused, time.perf_counter() - started)
+        if score is not None:
+            score(run, world, camera)
+    return run
+
+
+def stderr_progress(prefix):
+    """A progress callback printing the chain's lines on standard error, each after prefix."""
+    def progress(layer, message):
+        print(f"{prefix}[{layer}] {message}", file=sys.stderr, flush=True)
+    return progress
+
+
+def hand_model_state(folder):
+    """hand_model.json of a chain's folder: the tracker's pose, box and hand frame (4x4 arrays)."""
+    state = json.loads((Path(folder) / "hand_model.json").read_text())
+    return {key: np.reshape(value, (4, 4)) if len(value) == 16 else np.asarray(value) for key, value in state.items()}
