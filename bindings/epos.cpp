@@ -100,6 +100,8 @@ public:
     }
     double now_s() { return rig_->now_s(); }
     host::epos::EposRobot &epos() { return *rig_->robot; }
+    // The joint's node falls silent (no heartbeat, no PDO, no SDO answer), as a node lost from the bus.
+    void lose_node(std::size_t joint) { rig_->nodes.at(joint).set_silent(true); }
 
     std::size_t joint_count() const override { return rig_->robot->joint_count(); }
     std::string joint_name(std::size_t joint) const override { return rig_->robot->joint_name(joint); }
@@ -157,6 +159,8 @@ void bind_epos(::py::module_ &m) {
         .def("run_until", [](SimulatedEposRobot &r, double time_s) { raise(r.run_until(time_s)); }, ::py::arg("time_s"),
              "serves the bus until simulated time reaches time_s (the joint model moves on with it)")
         .def("now_s", &SimulatedEposRobot::now_s, "the simulated time of the bus, seconds")
+        .def("lose_node", &SimulatedEposRobot::lose_node, ::py::arg("joint"),
+             "the joint's EPOS falls silent on the bus (no heartbeat, PDO or SDO answer), as a lost node")
         .def("joint_count", &SimulatedEposRobot::joint_count)
         .def("joint_name", &SimulatedEposRobot::joint_name, ::py::arg("joint"))
         .def("command_positions",

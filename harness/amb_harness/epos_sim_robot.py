@@ -54,13 +54,17 @@ def start_epos_robot(world):
 
 
 class EposSimCamera(SimCamera):
-    """The world's Kinect for a behaviour over the EPOS robot: waiting for a frame serves the bus."""
+    """The world's Kinect for a behaviour over the EPOS robot: waiting for a frame serves the bus, and a
+    halted robot fails the grab."""
 
     def __init__(self, world, robot, depth=True):
         super().__init__(world, depth)
         self.robot = robot
 
     def grab(self):
+        # As amb-host's ServedCamera: a robot that has halted fails the wait for frames with its reason.
+        if self.robot.halted:
+            raise RuntimeError(f"the robot halted: {self.robot.halt_reason}")
         self.robot.run_until(self.robot.now_s() + 1.0 / self.camera.rate_hz)
         self.last = self.world.capture(depth=self.depth)
         return self.last.rgb, self.last.depth_mm, self.last.time, self.last.index

@@ -10,11 +10,14 @@ A joint is revolute unless its table says ``type = "prismatic"``; a prismatic jo
 screw (lead_m: travel per revolution of the gear's output). The MJCF must hold every joint of the TOML
 (a hinge for a revolute joint, a slide for a prismatic one, each further along the chain than the joint
 before it in its group), the hand and camera bodies, a camera in the camera body and a keyframe named
-``start``: the default start pose, true joint positions where the hand is in view.
+``start``: the default start pose, true joint positions where the hand is in view. The [behaviours]
+tables (one per layer of the chain) are the onboard chain's to read and check
+(firmware_host/chain/behaviour_settings.hpp; amb_harness.behaviours reads them through it); here they are
+kept as the file gives them.
 """
 import math
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from amb_harness.paths import ROBOTS
@@ -93,6 +96,7 @@ class RobotDescription:
     camera: CameraSpec
     joints: tuple               # JointSpec, in kinematic order
     start_positions_rad: tuple  # true joint positions of the MJCF keyframe "start", in joint order
+    behaviours: dict = field(default_factory=dict)  # the [behaviours] tables as the file gives them
 
     @property
     def joint_names(self):
@@ -145,10 +149,13 @@ def load_robot_description(path=None):
         raise RobotDescriptionError(f"{where.key('robot.wrist_joint')}: '{wrist_joint}' is prismatic: the wrist "
                                     "joint turns the hand")
     start = _check_model(model_path, joints, hand_body, camera_body, where)
+    behaviours = document.get("behaviours", {})
+    if not isinstance(behaviours, dict) or not all(isinstance(t, dict) for t in behaviours.values()):
+        raise RobotDescriptionError(f"{where.key('behaviours')}: must be tables, one per layer ([behaviours.find_hand], ...)")
     return RobotDescription(
         name=_string(robot, "name", where.key("robot.name")), path=path, model_path=model_path,
         hand_body=hand_body, camera_body=camera_body, wrist_joint=wrist_joint, camera=camera, joints=joints,
-        start_positions_rad=start)
+        start_positions_rad=start, behaviours=behaviours)
 
 
 class _Where:

@@ -31,7 +31,7 @@ WORLDS = 20
 def world_outcome(job):
     """One world of the eval, job = (robot description path or None, seed, with distractors)."""
     robot_file, seed, distractors = job
-    run = run_chain(robot_file, seed, distractors, RESULTS / "chain" / f"world-{seed}", score=score_chain)
+    run = run_chain(robot_file, seed, distractors, RESULTS / "chain" / f"world-{seed}", fresh=True, score=score_chain)
     return {"seed": seed, "distractors": distractors, "ok": run.result["ok"],
             "failed_layer": run.result["failed_layer"], "reason": run.result["reason"],
             "truth_reads": run.truth_reads_during_chain, "refused": run.refused_commands,

@@ -32,6 +32,11 @@ class NotingCamera(SimCamera):
         return grabbed
 
 
+def simulated_devices(world):
+    """The robot and camera of a chain run: SimRobot and a NotingCamera over the world."""
+    return SimRobot(world), NotingCamera(world)
+
+
 @dataclass
 class ChainRun:
     robot_file: str
@@ -40,7 +45,7 @@ class ChainRun:
     folder: Path
     result: dict                  # amb_core.run_chain's: ok, failed_layer, reason, records
     truth_reads_during_chain: int
-    refused_commands: int
+    refused_commands: int         # commands the robot refused (SimRobot's count; None for another robot)
     wall_time_s: float
     scores: dict = field(default_factory=dict)
 
@@ -53,23 +58,27 @@ class ChainRun:
         return sum(record["robot_time_s"] for record in self.result["records"] if not record["reused"])
 
 
-def run_chain(robot_file, seed, distractors, folder, layers=(), overrides="", score=None, progress=None):
+def run_chain(robot_file, seed, distractors, folder, layers=(), overrides="", resume=False, fresh=False, score=None,
+              progress=None, devices=simulated_devices):
     """The chain in the world of seed (a start pose with the hand in view, distractors or not, as the wave
-    eval draws them) into folder (emptied first); score(run, world, camera), when given, fills run.scores
-    with the world still open."""
+    eval draws them) into folder (fresh: emptied first; resume: the chain reuses what it can of an earlier
+    run there, which must have had the same seed), over devices(world) -> (robot, camera); score(run,
+    world, camera), when given, fills run.scores with the world still open. ValueError when the chain
+    cannot start (its message says why)."""
     import amb_core
     description = load_robot_description(robot_file)
     scene = make_scene(description, seed, distractors)
     folder = Path(folder)
-    shutil.rmtree(folder, ignore_errors=True)
+    if fresh:
+        shutil.rmtree(folder, ignore_errors=True)
     with SimWorld(description, seed=seed, scene=scene.scene, start_positions=scene.start_positions) as world:
-        robot, camera = SimRobot(world), NotingCamera(world)
+        robot, camera = devices(world)
         reads_before = world.truth_reads
         started = time.perf_counter()
-        result = amb_core.run_chain(robot, camera, str(description.path), str(folder), list(layers),
+        result = amb_core.run_chain(robot, camera, str(description.path), str(folder), list(layers), resume=resume,
                                     overrides=overrides, progress=progress)
         run = ChainRun(str(description.path), seed, distractors, folder, result, world.truth_reads - reads_before,
-                       robot.refused, time.perf_counter() - started)
+                       getattr(robot, "refused", None), time.perf_counter() - started)
         if score is not None:
             score(run, world, camera)
     return run
