@@ -141,7 +141,8 @@ def test_a_can_node_lost_mid_sweep_halts_the_robot_and_fails_the_layer(hand_run,
 
     run = run_chain(BERT, SEED, False, folder, HAND_LAYERS + ["kinematics"], resume=True, devices=devices)
     assert run.result["failed_layer"] == "kinematics"
-    assert "neck_pan" in run.result["reason"] and "heartbeat" in run.result["reason"], run.result["reason"]
+    # The first watchdog to miss the node names it: its positions gone stale, or its heartbeat.
+    assert run.result["reason"].startswith("grab: RuntimeError: the robot halted: joint 0 (neck_pan, node 1): ")
     assert [r["reused"] for r in run.result["records"]] == [True, True, True, False]
     assert not (folder / "model.json").exists()
 
