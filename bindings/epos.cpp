@@ -7,6 +7,8 @@
 // takes effect. An exception in the model is kept, and every later call of the robot fails with it.
 //
 // SimulatedEposRobot is an amb_core.Robot: the behaviours of host.cpp drive it as the C++ Robot it is.
+// SimulatedDrives are the nodes alone, for a master in another process (amb-host run --lockstep): the
+// harness answers the master's clock requests by advancing them (runs/devices.py).
 // Everything runs with the GIL held, since the bus calls back into the model every simulated step.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -18,6 +20,7 @@
 
 #include "amb/host/robot.hpp"
 #include "amb/host/robot_config.hpp"
+#include "epos/simulated_drives.hpp"
 #include "epos/simulated_epos_robot.hpp"
 
 namespace py = pybind11;
@@ -124,6 +127,31 @@ private:
     std::unique_ptr<host::epos::SimulatedEposRobot> rig_;
 };
 
+// The drives of a robot description on the node end of a CAN socket, their motors a Python joint model.
+class SimulatedDrives {
+public:
+    SimulatedDrives(const host::RobotConfig &config, ::py::object joint_model, int fd)
+        : model_(std::move(joint_model), config.joints.size()),
+          drives_(host::epos::SimulatedDrives::create(config, model_, host::can::CanBus::adopt_socket(fd))) {}
+
+    bool advance_until(double until_s) {
+        const bool wrote = drives_->network->advance_until(until_s);
+        if (!model_.error().empty()) throw std::runtime_error("the simulated drives' joint model failed: " + model_.error());
+        return wrote;
+    }
+    double now_s() { return drives_->network->now_s(); }
+    void lose_node(std::size_t joint) { drives_->nodes.at(joint).set_silent(true); }
+    std::vector<std::string> drive_states() const {
+        std::vector<std::string> states;
+        for (const auto &node : drives_->nodes) states.push_back(host::canopen::cia402::drive_state_name(node.drive_state()));
+        return states;
+    }
+
+private:
+    PythonJointModel model_;
+    std::unique_ptr<host::epos::SimulatedDrives> drives_;
+};
+
 void check_per_joint(const host::Robot &robot, const std::vector<double> &values, const char *what) {
     if (values.size() != robot.joint_count())
         throw ::py::value_error(std::string(what) + ": expected " + std::to_string(robot.joint_count()) +
@@ -143,6 +171,22 @@ void check_per_joint(const host::Robot &robot, const std::vector<double> &values
 
 void bind_epos(::py::module_ &m) {
     ::py::class_<host::Robot>(m, "Robot", "A robot implemented in C++ (firmware_host/include/amb/host/robot.hpp)");
+
+    ::py::class_<SimulatedDrives>(
+        m, "SimulatedDrives",
+        "A robot's simulated EPOS nodes on the far end of a CAN socket, for a master in another process; the nodes' "
+        "motors are the joints of joint_model, as SimulatedEposRobot's")
+        .def(::py::init([](const std::string &description, ::py::object joint_model, int fd) {
+                 return std::make_unique<SimulatedDrives>(robot_config(description), std::move(joint_model), fd);
+             }),
+             ::py::arg("description"), ::py::arg("joint_model"), ::py::arg("fd"),
+             "fd: the nodes' end of a SOCK_SEQPACKET socketpair carrying struct can_frame; the drives close it")
+        .def("advance_until", &SimulatedDrives::advance_until, ::py::arg("until_s"),
+             "steps the nodes and the joint model towards until_s; True as soon as a node wrote a frame to the master")
+        .def_property_readonly("now_s", &SimulatedDrives::now_s, "the drives' simulated time, seconds")
+        .def("lose_node", &SimulatedDrives::lose_node, ::py::arg("joint"),
+             "the joint's EPOS falls silent on the bus (no heartbeat, PDO or SDO answer), as a lost node")
+        .def("drive_states", &SimulatedDrives::drive_states, "each node's CiA 402 state, in joint order");
 
     ::py::class_<SimulatedEposRobot, host::Robot>(
         m, "SimulatedEposRobot",

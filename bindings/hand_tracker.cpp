@@ -13,9 +13,13 @@
 #include <memory>
 #include <string>
 
+#include "amb/host/robot_config.hpp"
 #include "arrays.hpp"
+#include "behaviour_settings.hpp"
 #include "cloud.hpp"
 #include "hand_tracker.hpp"
+#include "layer_configs.hpp"
+#include "layers.hpp"
 #include "status.hpp"
 
 namespace py = pybind11;
@@ -85,6 +89,8 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
 
 class PyHandTracker {
 public:
+    PyHandTracker(const host::HandTrackerConfig &config, std::unique_ptr<host::HandTracker> tracker)
+        : config_(config), tracker_(std::move(tracker)) {}
     PyHandTracker(const amb_intrinsics &camera, double min_depth_m, double max_depth_m, const ::py::dict &options)
         : config_(config_from(camera, min_depth_m, max_depth_m, options)) {
         check_host(host::HandTracker::make(config_, tracker_));
@@ -179,6 +185,24 @@ void bind_hand_tracker(::py::module_ &m) {
                  return new PyHandTracker(camera, min_depth_m, max_depth_m, options);
              }),
              ::py::arg("camera"), ::py::arg("min_depth_m") = 0.4, ::py::arg("max_depth_m") = 4.0)
+        .def_static("from_models", [](const std::string &robot_file, const std::string &folder_path) {
+            host::RobotConfig robot;
+            check_host(host::load_robot_config(robot_file, robot));
+            host::BehaviourSettings settings;
+            check_host(host::read_behaviour_settings(robot, "", settings));
+            host::ModelsFolder folder;
+            check_host(folder.open(folder_path, true));
+            host::LayerRecord record;
+            check_host(folder.finished("hand_model", record));
+            const host::CameraConfig &k = robot.camera;
+            const amb_intrinsics camera{k.fx, k.fy, k.cx, k.cy, k.width, k.height};
+            const host::HandTrackerConfig config = host::hand_tracker_config(robot, camera, settings.hand_model);
+            std::unique_ptr<host::HandTracker> tracker;
+            check_host(host::load_hand_tracker(folder, record, config, tracker));
+            return new PyHandTracker(config, std::move(tracker));
+        }, ::py::arg("robot_file"), ::py::arg("folder"),
+           "the hand model a chain's hand_model layer left in its models folder, tracking on from where it ended "
+           "(the robot description's settings and camera)")
         .def("start", &PyHandTracker::start, ::py::arg("depth_mm"), ::py::arg("rgb"), ::py::arg("hand_rect"),
              "the 3D box from the hand's 2D box (u_min, v_min, u_max, v_max) and the model from this frame")
         .def("track", &PyHandTracker::track, ::py::arg("depth_mm"), ::py::arg("rgb") = ::py::none(),

@@ -16,6 +16,7 @@ host_sources = files(
   'can/can_bus.cpp',
   'can/candump_log.cpp',
   'can/error_frame.cpp',
+  'can/lockstep_clock.cpp',
   'can/pcapng_reader.cpp',
   'canopen/301/emcy.cpp',
   'canopen/301/frame_decoder.cpp',
@@ -35,6 +36,7 @@ host_sources = files(
   'epos/profile_motor.cpp',
   'epos/safety_layer.cpp',
   'epos/simulated_epos.cpp',
+  'epos/simulated_drives.cpp',
   'epos/simulated_epos_robot.cpp',
   'epos/simulated_network.cpp',
 )

@@ -2,8 +2,9 @@
 // EPOS drives over SocketCAN, its head camera a Kinect through OpenNI2.
 //
 // The program is one thread. The EposRobot's master cycle runs inside its calls; the camera waits for
-// frames in slices that serve the bus (ServedCamera). Progress goes to standard error, one line per step
-// and one a second while frames come. SIGINT or SIGTERM stops the running layer at its next frame, quick-
+// frames in slices that serve the bus (ServedCamera). The clock is the monotonic clock, or with --lockstep
+// a simulator's (can/lockstep_clock.hpp: the simulated drives and camera pace the host). Progress goes to
+// standard error, one line per step and one a second while frames come. SIGINT or SIGTERM stops the running layer at its next frame, quick-
 // stops every joint, and keeps what the finished layers wrote. Exit codes: 0 the chain finished, 1 it
 // did not (the reason is printed), 2 a usage error.
 #include <sys/socket.h>
@@ -21,6 +22,7 @@
 #include "amb/host/robot_config.hpp"
 #include "can/bus_clock.hpp"
 #include "can/can_bus.hpp"
+#include "can/lockstep_clock.hpp"
 #include "chain.hpp"
 #include "commands.hpp"
 #include "epos/epos_robot.hpp"
@@ -32,7 +34,7 @@ namespace {
 
 constexpr const char *usage =
     "usage: amb-host run --robot FILE --can IFACE --camera URI --out DIR [--layers LIST] [--resume]\n"
-    "                    [--set TABLE.KEY=VALUE ...]\n"
+    "                    [--set TABLE.KEY=VALUE ...] [--lockstep fd:N]\n"
     "  --robot FILE    the robot description (TOML) with its [behaviours] tables\n"
     "  --can IFACE     the SocketCAN interface of the EPOS drives (can0), or fd:N, an inherited\n"
     "                  SOCK_SEQPACKET socket carrying struct can_frame (simulated drives)\n"
@@ -40,7 +42,9 @@ constexpr const char *usage =
     "  --out DIR       the models folder: every layer's files and run.jsonl\n"
     "  --layers LIST   the layers to run, comma-separated (find_hand,centre,hand_model,kinematics; all)\n"
     "  --resume        reuse the layers of DIR's run.jsonl that finished with unchanged inputs\n"
-    "  --set T.K=V     a [behaviours.T] key K for this run, V in TOML (--set hand_model.turn_rad=1.2)\n";
+    "  --set T.K=V     a [behaviours.T] key K for this run, V in TOML (--set hand_model.turn_rad=1.2)\n"
+    "  --lockstep fd:N the clock of a simulator on an inherited SOCK_SEQPACKET socket: its simulated\n"
+    "                  drives and camera pace the host (a simulated robot served as devices)\n";
 
 volatile std::sig_atomic_t stop_signal = 0;
 
@@ -74,22 +78,31 @@ bool setting_toml(const std::string &setting, std::string &toml) {
     return true;
 }
 
-// The CAN bus: a SocketCAN interface, or fd:N, a socketpair end the parent process handed over.
-Status open_bus(const std::string &name, can::CanBus &bus) {
-    if (name.rfind("fd:", 0) != 0) return can::CanBus::open_socketcan(name, bus);
+// "fd:N" of an option: an inherited, open SOCK_SEQPACKET socket.
+Status inherited_socket(const char *option, const std::string &value, int &fd) {
     char *end = nullptr;
     errno = 0;
-    const long fd = std::strtol(name.c_str() + 3, &end, 10);
-    if (*end || end == name.c_str() + 3 || errno || fd < 0 || fd > 65535)
-        return Status::error(Status::Code::invalid_argument, "--can " + name + ": fd:N needs a file descriptor number");
+    const long n = value.rfind("fd:", 0) == 0 ? std::strtol(value.c_str() + 3, &end, 10) : -1;
+    if (n < 0 || !end || *end || end == value.c_str() + 3 || errno || n > 65535)
+        return Status::error(Status::Code::invalid_argument, std::string(option) + " " + value +
+                                                                 ": fd:N needs a file descriptor number");
     struct stat info {};
     int type = 0;
     socklen_t length = sizeof type;
-    if (::fstat(static_cast<int>(fd), &info) != 0 || !S_ISSOCK(info.st_mode) ||
-        ::getsockopt(static_cast<int>(fd), SOL_SOCKET, SO_TYPE, &type, &length) != 0 || type != SOCK_SEQPACKET)
+    if (::fstat(static_cast<int>(n), &info) != 0 || !S_ISSOCK(info.st_mode) ||
+        ::getsockopt(static_cast<int>(n), SOL_SOCKET, SO_TYPE, &type, &length) != 0 || type != SOCK_SEQPACKET)
         return Status::error(Status::Code::invalid_argument,
-                             "--can " + name + ": not an open SOCK_SEQPACKET socket");
-    bus = can::CanBus::adopt_socket(static_cast<int>(fd));
+                             std::string(option) + " " + value + ": not an open SOCK_SEQPACKET socket");
+    fd = static_cast<int>(n);
+    return Status::ok();
+}
+
+// The CAN bus: a SocketCAN interface, or fd:N, a socketpair end the parent process handed over.
+Status open_bus(const std::string &name, can::CanBus &bus) {
+    if (name.rfind("fd:", 0) != 0) return can::CanBus::open_socketcan(name, bus);
+    int fd = -1;
+    if (Status s = inherited_socket("--can", name, fd); !s) return s;
+    bus = can::CanBus::adopt_socket(fd);
     return Status::ok();
 }
 
@@ -101,7 +114,7 @@ int failed(const Status &s) {
 }  // namespace
 
 int run_run(int argc, char **argv) {
-    std::string robot_file, can_name, out;
+    std::string robot_file, can_name, out, lockstep;
     OpenNI2CameraConfig camera_config;
     bool camera_given = false;
     ChainOptions options;
@@ -118,6 +131,7 @@ int run_run(int argc, char **argv) {
         else if (option == "--can") can_name = value;
         else if (option == "--camera") camera_config.uri = value, camera_given = true;
         else if (option == "--out") out = value;
+        else if (option == "--lockstep") lockstep = value;
         else if (option == "--layers") options.layers = split(value);
         else if (option == "--set" && setting_toml(value, options.overrides_toml)) continue;
         else return std::fprintf(stderr, "amb-host run: bad option '%s %s'\n%s", option.c_str(), value.c_str(), usage), exit_usage;
@@ -131,14 +145,21 @@ int run_run(int argc, char **argv) {
     if (Status s = read_behaviour_settings(config, options.overrides_toml, settings); !s) return failed(s);
     can::CanBus bus;
     if (Status s = open_bus(can_name, bus); !s) return failed(s);
-    can::MonotonicClock clock;
+    can::MonotonicClock monotonic;
+    can::LockstepClock simulator;
+    if (!lockstep.empty()) {
+        int fd = -1;
+        if (Status s = inherited_socket("--lockstep", lockstep, fd); !s) return failed(s);
+        if (Status s = simulator.open(fd); !s) return failed(s);
+    }
+    can::BusClock &clock = lockstep.empty() ? static_cast<can::BusClock &>(monotonic) : simulator;
     epos::EposRobot robot(config, bus, clock);
     std::fprintf(stderr, "amb-host run: starting the drives on %s\n", can_name.c_str());
     if (Status s = robot.start(); !s) return failed(s);
     std::unique_ptr<OpenNI2Camera> camera;
     camera_config.playback_speed = 1.0f;
     if (Status s = OpenNI2Camera::open(camera_config, camera); !s) return failed(s);
-    ServedCamera served(*camera, robot, clock);
+    ServedCamera served(*camera, robot, clock, lockstep.empty() ? nullptr : &simulator);
 
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -149,6 +170,7 @@ int run_run(int argc, char **argv) {
         robot.quick_stop(stop_signal ? std::string("stopped by signal ") + std::to_string(stop_signal) : "the chain stopped");
         robot.run_until(clock.now_s() + 0.1);  // the quick stop goes out on the bus
     }
+    if (!simulator.error().empty()) std::fprintf(stderr, "amb-host run: %s\n", simulator.error().c_str());
     if (!ran) return failed(ran);
     for (const LayerRecord &r : result.records)
         std::printf("%-11s %-6s %s\n", r.layer.c_str(), r.reused ? "reused" : (r.ok ? "ok" : "failed"), r.reason.c_str());

@@ -100,6 +100,7 @@ void IdentifyKinematics::start_sweep(Command &command) {
 bool IdentifyKinematics::observe(const HandObservation &hand, const std::vector<double> &readings, bool settled,
                                  Command &command) {
     if (progress_ != Progress::running) return false;
+    now_s_ = hand.time_s;
     if (readings.size() != initial_.size()) {
         fail(std::to_string(readings.size()) + " readings for " + std::to_string(initial_.size()) + " joints");
         return false;
@@ -178,6 +179,7 @@ bool IdentifyKinematics::finish_sweep() {
     id.name = j.name;
     id.attempts = attempt_;
     id.reading_span = sweep_poses_ > 0 ? highest_reading_ - lowest_reading_ : 0.0;
+    id.sweep_time_s = now_s_ - sweep_start_s_;
     const double span_needed = config_.min_span_fraction * (j.limits.upper_rad - j.limits.lower_rad);
     std::string problem;
     const double *hand = &T_cam_hand_reference_[0];

@@ -57,7 +57,7 @@ struct JointIdentification {
     amb_screw endpoints{};     // the thesis's screw between the sweep's extreme tracked poses, oriented
                                // like the fit, for comparison
     double reading_span = 0.0; // readings covered while tracked
-    double sweep_time_s = 0.0;
+    double sweep_time_s = 0.0; // robot time of the joint's sweeps, every attempt
 };
 
 class IdentifyKinematics {
@@ -104,7 +104,8 @@ private:
     std::size_t joint_ = 0;   // the joint being swept, robot order
     int attempt_ = 0;
     int lost_frames_ = 0;
-    double sweep_start_s_ = 0.0;
+    double sweep_start_s_ = 0.0;   // when the joint's first sweep started
+    double now_s_ = 0.0;           // the time of the frame observed last
     std::vector<std::array<double, 16>> reference_poses_;
     std::array<double, 16> T_cam_hand_reference_{};
     // The sweep's extreme tracked poses and readings, for the endpoint screw.

@@ -10,6 +10,8 @@
 
 #include <toml++/toml.h>
 
+#include "src/config/toml_value_kind.hpp"
+
 namespace amb::host {
 namespace {
 
@@ -148,18 +150,6 @@ std::string rule_text(const Range &r) {
 
 bool obeys(const Range &r, double v) { return (r.closed ? v >= r.lowest : v > r.lowest) && v <= r.highest; }
 
-const char *type_name(const toml::node &node) {
-    switch (node.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    default: return "a date or time";
-    }
-}
-
 // Reads one table into settings; the first problem becomes the status.
 class TableReader {
 public:
@@ -210,7 +200,7 @@ private:
 
     template <class Settings>
     Status set(const toml::node &node, const Key<Settings> &k, double &out) const {
-        if (!node.is_number()) return fail(k.name, std::string("must be a number, got ") + type_name(node));
+        if (!node.is_number()) return fail(k.name, std::string("must be a number, got ") + toml_value_kind(node));
         out = node.value<double>().value_or(std::nan(""));
         if (!std::isfinite(out)) return fail(k.name, "must be finite, got " + number_text(out));
         if (!obeys(k.range, out)) return fail(k.name, "must be " + rule_text(k.range) + ", got " + number_text(out));
@@ -218,7 +208,7 @@ private:
     }
     template <class Settings>
     Status set(const toml::node &node, const Key<Settings> &k, int &out) const {
-        if (!node.is_integer()) return fail(k.name, std::string("must be an integer, got ") + type_name(node));
+        if (!node.is_integer()) return fail(k.name, std::string("must be an integer, got ") + toml_value_kind(node));
         const std::int64_t v = node.as_integer()->get();
         const Range &r = k.range;
         const bool open_above = r.highest == infinity;
@@ -234,13 +224,13 @@ private:
     }
     template <class Settings>
     Status set(const toml::node &node, const Key<Settings> &k, bool &out) const {
-        if (!node.is_boolean()) return fail(k.name, std::string("must be true or false, got ") + type_name(node));
+        if (!node.is_boolean()) return fail(k.name, std::string("must be true or false, got ") + toml_value_kind(node));
         out = node.as_boolean()->get();
         return Status::ok();
     }
     template <class Settings>
     Status set(const toml::node &node, const Key<Settings> &k, std::string &out) const {
-        if (!node.is_string()) return fail(k.name, std::string("must be a string, got ") + type_name(node));
+        if (!node.is_string()) return fail(k.name, std::string("must be a string, got ") + toml_value_kind(node));
         out = node.as_string()->get();
         return Status::ok();
     }
@@ -250,7 +240,7 @@ private:
         if (!array || array->empty()) return fail(k.name, "must be a non-empty array of joint names");
         out.clear();
         for (const toml::node &item : *array) {
-            if (!item.is_string()) return fail(k.name, std::string("must hold joint names, got ") + type_name(item));
+            if (!item.is_string()) return fail(k.name, std::string("must hold joint names, got ") + toml_value_kind(item));
             out.push_back(item.as_string()->get());
         }
         return Status::ok();
@@ -325,7 +315,7 @@ Status read_behaviour_settings(const RobotConfig &robot, std::string_view overri
                                          "(find_hand, centre, hand_model, kinematics)");
         if (!node.is_table())
             return Status::error(Status::Code::invalid_argument,
-                                 robot.file + ": behaviours." + table + ": must be a table, got " + type_name(node));
+                                 robot.file + ": behaviours." + table + ": must be a table, got " + toml_value_kind(node));
     }
     auto table_of = [&](const char *name) { return tables.get_as<toml::table>(name); };
     TableReader find_hand(robot, "find_hand"), centre(robot, "centre"), hand_model(robot, "hand_model"),

@@ -32,14 +32,7 @@ public:
         return Status::ok();
     }
 
-    Status load(LayerContext &c, const LayerRecord &record) override {
-        const amb_intrinsics k = c.camera.intrinsics();
-        HandLocation location;
-        if (Status s = read_hand_location(c.folder, name(), record, k.width, k.height, location, c.products.hand_readings); !s)
-            return s;
-        c.products.hand = std::move(location);
-        return Status::ok();
-    }
+    Status load(LayerContext &c, const LayerRecord &record) override { return load_hand_location(c, name(), record); }
 };
 
 }  // namespace

@@ -108,4 +108,13 @@ Status read_hand_location(const ModelsFolder &folder, const std::string &name, c
     return Status::ok();
 }
 
+Status load_hand_location(LayerContext &c, const std::string &name, const LayerRecord &record) {
+    const amb_intrinsics k = c.camera.intrinsics();
+    HandLocation location;
+    if (Status s = read_hand_location(c.folder, name, record, k.width, k.height, location, c.products.hand_readings); !s)
+        return s;
+    c.products.hand = std::move(location);
+    return Status::ok();
+}
+
 }  // namespace amb::host

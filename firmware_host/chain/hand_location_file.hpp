@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "chain.hpp"
 #include "locate_hand_with_wave.hpp"
 #include "models_folder.hpp"
 
@@ -20,5 +21,7 @@ Status write_hand_location(ModelsFolder &folder, const std::string &name, const 
                            int height, const std::vector<double> &readings, LayerRecord &record);
 Status read_hand_location(const ModelsFolder &folder, const std::string &name, const LayerRecord &record, int width,
                           int height, HandLocation &location, std::vector<double> &readings);
+// The same into the chain's products, for the camera's image size (a layer's load(), --resume).
+Status load_hand_location(LayerContext &context, const std::string &name, const LayerRecord &record);
 
 }  // namespace amb::host

@@ -67,34 +67,38 @@ public:
     }
 
     Status load(LayerContext &c, const LayerRecord &record) override {
-        std::string ply, text;
-        if (Status s = c.folder.read("hand_model.ply", record, ply); !s) return s;
-        if (Status s = c.folder.read("hand_model.json", record, text); !s) return s;
-        SurfelModelData surfels;
-        if (Status s = read_surfel_ply(c.folder.file("hand_model.ply"), surfels); !s) return s;
-        HandTrackerPose pose;
-        const std::string where = c.folder.file("hand_model.json");
-        const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-        try {
-            pose.T_cam_model = j.at("T_cam_model").get<std::array<double, 16>>();
-            pose.T_model_box = j.at("T_model_box").get<std::array<double, 16>>();
-            pose.T_model_hand = j.at("T_model_hand").get<std::array<double, 16>>();
-            pose.box_half_size_m = j.at("box_half_size_m").get<std::array<double, 3>>();
-        } catch (const nlohmann::json::exception &e) {
-            return Status::error(Status::Code::invalid_argument, where + ": not the hand model's state: " + e.what());
-        }
-        std::unique_ptr<HandTracker> tracker;
-        if (Status s = HandTracker::make(hand_tracker_config(c.robot_config, c.camera.intrinsics(), c.settings.hand_model),
-                                         tracker);
-            !s)
-            return s;
-        if (Status s = tracker->restore(surfels, pose); !s) return Status::error(s.code(), where + ": " + s.message());
-        c.products.tracker = std::move(tracker);
-        return Status::ok();
+        return load_hand_tracker(c.folder, record,
+                                 hand_tracker_config(c.robot_config, c.camera.intrinsics(), c.settings.hand_model),
+                                 c.products.tracker);
     }
 };
 
 }  // namespace
+
+Status load_hand_tracker(const ModelsFolder &folder, const LayerRecord &record, const HandTrackerConfig &config,
+                         std::unique_ptr<HandTracker> &out) {
+    std::string ply, text;
+    if (Status s = folder.read("hand_model.ply", record, ply); !s) return s;
+    if (Status s = folder.read("hand_model.json", record, text); !s) return s;
+    SurfelModelData surfels;
+    if (Status s = read_surfel_ply(folder.file("hand_model.ply"), surfels); !s) return s;
+    HandTrackerPose pose;
+    const std::string where = folder.file("hand_model.json");
+    const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    try {
+        pose.T_cam_model = j.at("T_cam_model").get<std::array<double, 16>>();
+        pose.T_model_box = j.at("T_model_box").get<std::array<double, 16>>();
+        pose.T_model_hand = j.at("T_model_hand").get<std::array<double, 16>>();
+        pose.box_half_size_m = j.at("box_half_size_m").get<std::array<double, 3>>();
+    } catch (const nlohmann::json::exception &e) {
+        return Status::error(Status::Code::invalid_argument, where + ": not the hand model's state: " + e.what());
+    }
+    std::unique_ptr<HandTracker> tracker;
+    if (Status s = HandTracker::make(config, tracker); !s) return s;
+    if (Status s = tracker->restore(surfels, pose); !s) return Status::error(s.code(), where + ": " + s.message());
+    out = std::move(tracker);
+    return Status::ok();
+}
 
 std::unique_ptr<Layer> make_hand_model_layer() { return std::make_unique<HandModelLayer>(); }
 

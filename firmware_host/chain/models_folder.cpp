@@ -114,6 +114,12 @@ Status ModelsFolder::open(const std::string &path, bool resume) {
     return Status::ok();
 }
 
+Status ModelsFolder::finished(const std::string &layer, LayerRecord &record) const {
+    for (const LayerRecord &r : earlier_)
+        if (r.layer == layer && r.ok) return record = r, Status::ok();
+    return Status::error(Status::Code::not_found, file(records_file) + ": no finished " + layer + " layer");
+}
+
 Status ModelsFolder::write(const std::string &name, const std::string &bytes, LayerRecord &record) {
     if (Status s = write_file_atomically(file(name), bytes); !s) return s;
     record.outputs[name] = digest(bytes);

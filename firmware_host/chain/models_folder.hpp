@@ -48,6 +48,8 @@ public:
     std::string file(const std::string &name) const { return path_ + "/" + name; }
     // The records read by open() (resume).
     const std::vector<LayerRecord> &earlier_records() const { return earlier_; }
+    // The earlier record of a layer that finished; not_found naming the layer when there is none.
+    Status finished(const std::string &layer, LayerRecord &record) const;
 
     // Writes a file of the layer now running (atomically) and records its digest in record.outputs.
     Status write(const std::string &name, const std::string &bytes, LayerRecord &record);

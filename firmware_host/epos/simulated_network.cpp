@@ -25,7 +25,8 @@ SimulatedEpos *SimulatedNetwork::node(int node_id) {
     return nullptr;
 }
 
-void SimulatedNetwork::step() {
+bool SimulatedNetwork::step() {
+    bool wrote = false;
     can::CanFrame frame;
     for (;;) {
         const can::ReadResult r = bus_.read(frame);
@@ -38,14 +39,23 @@ void SimulatedNetwork::step() {
     while (outbox_.pop_due(now_s_, frame)) {
         if (lost()) continue;
         if (traffic_) frame.time_s = now_s_, traffic_->push_back(frame);
-        bus_.try_write(frame);
+        wrote = bus_.try_write(frame) || wrote;
     }
+    return wrote;
 }
 
 void SimulatedNetwork::wait_until(const can::CanBus &master, double until_s) {
     for (;;) {
         step();
         if (master.wait_readable(0.0) || now_s_ >= until_s) return;
+        now_s_ = std::min(until_s, now_s_ + step_s_);
+    }
+}
+
+bool SimulatedNetwork::advance_until(double until_s) {
+    for (;;) {
+        if (step()) return true;
+        if (now_s_ >= until_s) return false;
         now_s_ = std::min(until_s, now_s_ + step_s_);
     }
 }

@@ -24,6 +24,9 @@ public:
 
     double now_s() override { return now_s_; }
     void wait_until(const can::CanBus &bus, double until_s) override;
+    // The same for a master in another process (can/lockstep_clock.hpp): advances towards until_s and
+    // returns true as soon as a node has written a frame to the master, false at until_s.
+    bool advance_until(double until_s);
     // Runs the network for duration_s without a master waiting (frames to the master queue up).
     void run_for(double duration_s);
 
@@ -40,7 +43,7 @@ public:
     FrameOutbox &outbox() { return outbox_; }
 
 private:
-    void step();
+    bool step();  // true when a frame went to the master
     bool lost();
 
     can::CanBus bus_;

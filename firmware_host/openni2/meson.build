@@ -25,6 +25,8 @@ if openni2_enabled
     'fixture_driver/fixture_driver.cpp',
     'fixture_driver/fixture_device.cpp',
     'fixture_driver/fixture_stream.cpp',
+    'fixture_driver/kinect_device.cpp',
+    'fixture_driver/live_device.cpp',
     dependencies: [openni2_dep.partial_dependency(compile_args: true, includes: true), fixture_files_dep,
                    json_dep, dependency('threads')],
     gnu_symbol_visibility: 'hidden',

@@ -9,3 +9,27 @@ def behaviour_settings(description, overrides=""):
     import amb_core  # built by the first amb command that needs it
     texts = amb_core.behaviour_settings(str(description.path), overrides)
     return {table: tomllib.loads(text)[table] for table, text in texts.items()}
+
+
+# The thesis's own hand model (Sec. 4.2.3), every addition beyond it off, as overrides of the robot
+# description's [behaviours.hand_model]: no normal smoothing, no sub-pixel matching, the frame's normals in
+# the point-to-plane metric, no coarse phase, one ICP gate throughout, no removal of unconfirmed surfels nor
+# of what stays behind the turning hand, no distal turns.
+THESIS_HAND_MODEL = """[hand_model]
+normal_smoothing_px = 0
+subpixel_matching = false
+model_normals = false
+coarse_stride = 1
+fine_max_distance_m = 0.0
+confirm_count = 0
+confirm_merges = 0
+left_behind_tolerance_m = 0.0
+distal_rounds = 0
+"""
+
+
+def hand_model_overrides(**values):
+    """[hand_model] keys as override text (TOML), values in Python (bool, int, float)."""
+    def toml(value):
+        return str(value).lower() if isinstance(value, bool) else repr(value)
+    return "[hand_model]\n" + "".join(f"{key} = {toml(value)}\n" for key, value in values.items())

@@ -34,9 +34,9 @@ def add_arguments(parser, kind):
     parser.add_argument("--json", action="store_true", help="end standard output with one JSON object")
     parser.add_argument("--robot", help="robot description (TOML) to use instead of robots/bert/bert.toml")
     parser.add_argument("--seed", type=int, default=0, help="seed of the simulated world (default 0)")
-    parser.add_argument("--hand-poses", choices=("tracker", "truth"), default="tracker",
-                        help="eval kinematics: the hand's poses from the project's tracker (default) or from the "
-                             "simulator's truth with Kinect-like noise")
+    parser.add_argument("--devices", action="store_true",
+                        help="eval chain: amb-host runs the chain as its own process, the simulated robot served "
+                             "to it as devices (CAN drives, a live OpenNI2 camera, a lock-step clock)")
 
 
 def run(kind, args):

@@ -9,17 +9,8 @@
 namespace amb::openni2 {
 
 FixtureDevice::FixtureDevice(FixtureFolder fixture, StateListener on_state)
-    : fixture_(std::move(fixture)), on_state_(std::move(on_state)) {
+    : KinectDevice(fixture.camera()), fixture_(std::move(fixture)), on_state_(std::move(on_state)) {
     const FixtureCamera &camera = fixture_.camera();
-    const int fps = int(std::lround(camera.rate_hz));
-    // The Kinect's VGA and QVGA modes, in the fixture's resolution and half of it.
-    const OniPixelFormat formats[sensor_count] = {ONI_PIXEL_FORMAT_DEPTH_1_MM, ONI_PIXEL_FORMAT_RGB888};
-    const OniSensorType types[sensor_count] = {ONI_SENSOR_DEPTH, ONI_SENSOR_COLOR};
-    for (int s = 0; s < sensor_count; ++s) {
-        modes_[s][0] = {formats[s], camera.width, camera.height, fps};
-        modes_[s][1] = {formats[s], camera.width / 2, camera.height / 2, fps};
-        sensors_[s] = {types[s], 2, modes_[s]};
-    }
     const std::size_t pixels = std::size_t(camera.width) * camera.height;
     file_.resize(fixture_.largest_file_bytes());
     depth_mm_.resize(pixels);
@@ -34,45 +25,10 @@ FixtureDevice::~FixtureDevice() {
     }
     wake_.notify_all();
     thread_.join();
-    for (FixtureStream *stream : streams_) delete stream;
-}
-
-OniStatus FixtureDevice::getSensorInfoList(OniSensorInfo **sensors, int *count) {
-    *sensors = sensors_;
-    *count = sensor_count;
-    return ONI_STATUS_OK;
-}
-
-const OniSensorInfo &FixtureDevice::sensor_info(OniSensorType sensor) const {
-    return sensors_[sensor == ONI_SENSOR_DEPTH ? depth_sensor : colour_sensor];
-}
-
-oni::driver::StreamBase *FixtureDevice::createStream(OniSensorType sensor) {
-    if (sensor != ONI_SENSOR_DEPTH && sensor != ONI_SENSOR_COLOR) return nullptr;
-    const int s = sensor == ONI_SENSOR_DEPTH ? depth_sensor : colour_sensor;
-    std::lock_guard<std::mutex> lock(streams_mutex_);
-    if (streams_[s]) return nullptr;  // OpenNI2 shares one driver stream among the readers of a sensor
-    streams_[s] = new FixtureStream(*this, sensor);
-    return streams_[s];
-}
-
-void FixtureDevice::destroyStream(oni::driver::StreamBase *stream) {
-    std::lock_guard<std::mutex> lock(streams_mutex_);
-    for (FixtureStream *&mine : streams_)
-        if (mine == stream) {
-            delete mine;
-            mine = nullptr;
-        }
 }
 
 OniStatus FixtureDevice::setProperty(int property, const void *data, int size) {
-    if (property == ONI_DEVICE_PROPERTY_IMAGE_REGISTRATION) {
-        // The fixture's depth is registered to its colour already; it cannot be had unregistered.
-        OniImageRegistrationMode mode;
-        if (size != int(sizeof mode)) return ONI_STATUS_BAD_PARAMETER;
-        std::memcpy(&mode, data, sizeof mode);
-        return mode == ONI_IMAGE_REGISTRATION_DEPTH_TO_COLOR ? ONI_STATUS_OK : ONI_STATUS_NOT_SUPPORTED;
-    }
+    if (property == ONI_DEVICE_PROPERTY_IMAGE_REGISTRATION) return set_registration(data, size);
     if (property == ONI_DEVICE_PROPERTY_PLAYBACK_SPEED) {
         float speed;
         if (size != int(sizeof speed)) return ONI_STATUS_BAD_PARAMETER;
@@ -111,10 +67,6 @@ OniBool FixtureDevice::isPropertySupported(int property) {
            property == kFixturePropertyStreamError;
 }
 
-OniBool FixtureDevice::isImageRegistrationModeSupported(OniImageRegistrationMode mode) {
-    return mode == ONI_IMAGE_REGISTRATION_DEPTH_TO_COLOR;
-}
-
 OniStatus FixtureDevice::tryManualTrigger() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -134,10 +86,7 @@ void FixtureDevice::stream_started() {
 
 bool FixtureDevice::ready_for_next_frame() const {
     if (failed_ || next_frame_ >= fixture_.frame_count() || (speed_ == kSpeedManual && !triggered_)) return false;
-    std::lock_guard<std::mutex> lock(streams_mutex_);
-    for (const FixtureStream *stream : streams_)
-        if (stream && stream->started()) return true;
-    return false;
+    return any_streaming();
 }
 
 void FixtureDevice::play() {
@@ -147,11 +96,7 @@ void FixtureDevice::play() {
         if (quit_) return;
         triggered_ = false;
         const std::size_t frame = next_frame_;
-        bool wanted[sensor_count];
-        {
-            std::lock_guard<std::mutex> streams_lock(streams_mutex_);
-            for (int s = 0; s < sensor_count; ++s) wanted[s] = streams_[s] && streams_[s]->started();
-        }
+        const bool wanted[sensor_count] = {streaming(depth_sensor), streaming(colour_sensor)};
         lock.unlock();
         const bool decoded = decode(frame, wanted[depth_sensor], wanted[colour_sensor]);
         lock.lock();
@@ -174,13 +119,8 @@ void FixtureDevice::play() {
             if (wake_.wait_until(lock, due, [this] { return quit_; })) return;
         }
         lock.unlock();
-        {
-            std::lock_guard<std::mutex> streams_lock(streams_mutex_);
-            const void *pixels[sensor_count] = {depth_mm_.data(), rgb_.data()};
-            for (int s = 0; s < sensor_count; ++s)
-                if (wanted[s] && streams_[s] && streams_[s]->started())
-                    streams_[s]->send(pixels[s], int(frame + 1), time_us);
-        }
+        send(wanted[depth_sensor] ? depth_mm_.data() : nullptr, wanted[colour_sensor] ? rgb_.data() : nullptr,
+             int(frame + 1), time_us);
         lock.lock();
         ++next_frame_;
         if (next_frame_ == fixture_.frame_count()) {

@@ -1,4 +1,5 @@
-// fixture_device.hpp: the fixture as an OpenNI2 device, a Kinect that plays back recorded frames.
+// fixture_device.hpp: the fixture as an OpenNI2 device, a Kinect (kinect_device.hpp) that plays back
+// recorded frames.
 //
 // One playback thread per device decodes frame after frame (only the sensors whose streams run) and sends
 // the depth and the colour frame of each fixture frame with the same frame index (the fixture index + 1)
@@ -24,19 +25,12 @@
 #include "../fixture_uri.hpp"
 #include "fixture_folder.hpp"
 #include "fixture_stream.hpp"
+#include "kinect_device.hpp"
 #include "png_decoder.hpp"
 
 namespace amb::openni2 {
 
-// Writes a property of type T into OpenNI2's buffer of *size bytes (getProperty of the driver API).
-template <typename T>
-OniStatus put(void *data, int *size, T value) {
-    if (*size != int(sizeof(T))) return ONI_STATUS_BAD_PARAMETER;
-    std::memcpy(data, &value, sizeof(T));
-    return ONI_STATUS_OK;
-}
-
-class FixtureDevice : public oni::driver::DeviceBase {
+class FixtureDevice : public KinectDevice {
 public:
     using StateListener = std::function<void(OniDeviceState)>;
 
@@ -45,23 +39,17 @@ public:
     FixtureDevice(const FixtureDevice &) = delete;
     FixtureDevice &operator=(const FixtureDevice &) = delete;
 
-    OniStatus getSensorInfoList(OniSensorInfo **sensors, int *count) override;
-    oni::driver::StreamBase *createStream(OniSensorType sensor) override;
-    void destroyStream(oni::driver::StreamBase *stream) override;
     OniStatus setProperty(int property, const void *data, int size) override;
     OniStatus getProperty(int property, void *data, int *size) override;
     OniBool isPropertySupported(int property) override;
-    OniBool isImageRegistrationModeSupported(OniImageRegistrationMode mode) override;
     OniStatus tryManualTrigger() override;
 
-    const FixtureFolder &fixture() const { return fixture_; }
-    const OniSensorInfo &sensor_info(OniSensorType sensor) const;
+    int frame_count() const override { return int(fixture_.frame_count()); }
     // A stream started: the playback goes on (with a new time reference).
-    void stream_started();
+    void stream_started() override;
 
 private:
     static constexpr float kSpeedManual = -1.0f;
-    enum { depth_sensor, colour_sensor, sensor_count };
 
     void play();
     bool ready_for_next_frame() const;
@@ -71,11 +59,6 @@ private:
 
     FixtureFolder fixture_;
     StateListener on_state_;
-    OniVideoMode modes_[sensor_count][2];
-    OniSensorInfo sensors_[sensor_count];
-
-    mutable std::mutex streams_mutex_;  // streams_ against the playback thread's sends
-    FixtureStream *streams_[sensor_count] = {nullptr, nullptr};
 
     std::mutex mutex_;  // everything below
     std::condition_variable wake_;

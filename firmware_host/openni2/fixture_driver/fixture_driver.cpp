@@ -1,8 +1,11 @@
 // fixture_driver.cpp: the project's OpenNI2 driver (libamb_fixture.so), which serves fixture folders as
-// Kinect-like devices at URIs "amb-fixture:<folder>" (see README.md for installing it).
+// Kinect-like devices at URIs "amb-fixture:<folder>", and a simulator's camera as a live device at
+// "amb-live:<socket>" (see README.md for installing it).
 //
 // OpenNI2 loads a driver by looking up the plain C functions below; they forward to one FixtureDriver,
 // the only instance the driver ABI allows (it names no driver handle), created by oniDriverCreate.
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <list>
 #include <memory>
@@ -11,7 +14,9 @@
 #include <Driver/OniDriverAPI.h>
 
 #include "../fixture_uri.hpp"
+#include "../live_protocol.hpp"
 #include "fixture_device.hpp"
+#include "live_device.hpp"
 
 namespace amb::openni2 {
 namespace {
@@ -23,21 +28,27 @@ public:
     // OpenNI2 offers every URI it does not know to every driver; this one takes "amb-fixture:" URIs of a
     // valid fixture and announces them as connected devices.
     OniStatus tryDevice(const char *uri) override {
+        if (is_live_uri(uri)) {
+            if (!live_socket(uri)) return ONI_STATUS_ERROR;
+            return announce(uri, "Kinect of a simulator");
+        }
         if (!is_fixture_uri(uri)) return ONI_STATUS_ERROR;
         FixtureFolder fixture;
         if (!open_fixture(uri, fixture)) return ONI_STATUS_ERROR;
-        known_.emplace_back();
-        OniDeviceInfo &info = known_.back();
-        std::snprintf(info.uri, sizeof info.uri, "%s", uri);
-        std::snprintf(info.vendor, sizeof info.vendor, "amb");
-        std::snprintf(info.name, sizeof info.name, "Kinect fixture");
-        deviceConnected(&info);
-        return ONI_STATUS_OK;
+        return announce(uri, "Kinect fixture");
     }
 
     oni::driver::DeviceBase *deviceOpen(const char *uri, const char * /*mode*/) override {
         for (OniDeviceInfo &info : known_) {
             if (std::string(info.uri) != uri) continue;
+            if (is_live_uri(uri)) {
+                std::string why;
+                LiveDevice *device = LiveDevice::open(uri + (sizeof kLiveUriScheme - 1), [this, &info](OniDeviceState state) {
+                    deviceStateChanged(&info, state);
+                }, why);
+                if (!device) getServices().errorLoggerAppend("amb fixture driver: %s", why.c_str());
+                return device;
+            }
             FixtureFolder fixture;  // read again: the folder may have changed since it was announced
             if (!open_fixture(uri, fixture)) return nullptr;
             return new FixtureDevice(std::move(fixture), [this, &info](OniDeviceState state) {
@@ -56,6 +67,26 @@ public:
     void disableFrameSync(void *) override {}
 
 private:
+    OniStatus announce(const char *uri, const char *name) {
+        known_.emplace_back();
+        OniDeviceInfo &info = known_.back();
+        std::snprintf(info.uri, sizeof info.uri, "%s", uri);
+        std::snprintf(info.vendor, sizeof info.vendor, "amb");
+        std::snprintf(info.name, sizeof info.name, "%s", name);
+        deviceConnected(&info);
+        return ONI_STATUS_OK;
+    }
+
+    // A live URI names a socket the simulator listens on.
+    bool live_socket(const char *uri) {
+        const std::string path = uri + (sizeof kLiveUriScheme - 1);
+        struct stat info {};
+        if (std::string(uri).size() < ONI_MAX_STR && ::stat(path.c_str(), &info) == 0 && S_ISSOCK(info.st_mode))
+            return true;
+        getServices().errorLoggerAppend("amb fixture driver: %s is not a socket a simulator listens on", path.c_str());
+        return false;
+    }
+
     bool open_fixture(const char *uri, FixtureFolder &fixture) {
         const std::string folder = uri + (sizeof kFixtureUriScheme - 1);
         std::string why;

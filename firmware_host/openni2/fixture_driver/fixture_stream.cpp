@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "../fixture_uri.hpp"
-#include "fixture_device.hpp"
+#include "kinect_device.hpp"
 
 namespace amb::openni2 {
 
@@ -37,7 +37,7 @@ constexpr int kCodecSmallStep = 6;
 
 }  // namespace
 
-FixtureStream::FixtureStream(FixtureDevice &device, OniSensorType sensor)
+FixtureStream::FixtureStream(KinectDevice &device, OniSensorType sensor)
     : device_(device), sensor_(sensor), mode_(device.sensor_info(sensor).pSupportedVideoModes[0]),
       depth_present_(sensor == ONI_SENSOR_DEPTH ? kFixtureMaxDepthMm : 0) {}
 
@@ -90,7 +90,7 @@ OniStatus FixtureStream::setProperty(int property, const void *data, int size) {
 }
 
 OniStatus FixtureStream::getProperty(int property, void *data, int *size) {
-    const FixtureCamera &camera = device_.fixture().camera();
+    const FixtureCamera &camera = device_.camera();
     switch (property) {
     case ONI_STREAM_PROPERTY_VIDEO_MODE:
         return put(data, size, mode_);
@@ -111,7 +111,8 @@ OniStatus FixtureStream::getProperty(int property, void *data, int *size) {
         if (sensor_ != ONI_SENSOR_DEPTH) return ONI_STATUS_NOT_SUPPORTED;
         return put(data, size, int(0));
     case ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES:
-        return put(data, size, int(device_.fixture().frame_count()));
+        if (device_.frame_count() < 0) return ONI_STATUS_NOT_SUPPORTED;
+        return put(data, size, device_.frame_count());
     default:
         return ONI_STATUS_NOT_IMPLEMENTED;
     }
@@ -124,8 +125,9 @@ OniBool FixtureStream::isPropertySupported(int property) {
     case ONI_STREAM_PROPERTY_VERTICAL_FOV:
     case ONI_STREAM_PROPERTY_MIRRORING:
     case ONI_STREAM_PROPERTY_CROPPING:
-    case ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES:
         return TRUE;
+    case ONI_STREAM_PROPERTY_NUMBER_OF_FRAMES:
+        return device_.frame_count() >= 0;
     case ONI_STREAM_PROPERTY_MAX_VALUE:
     case ONI_STREAM_PROPERTY_MIN_VALUE:
         return sensor_ == ONI_SENSOR_DEPTH;
@@ -169,7 +171,7 @@ std::uint16_t FixtureStream::guard_pixel(const std::uint16_t *depth_mm, std::siz
 bool FixtureStream::send(const void *pixels, int frame_index, std::uint64_t timestamp_us) {
     OniFrame *frame = getServices().acquireFrame();
     if (!frame) return false;
-    const int full_width = device_.fixture().camera().width;
+    const int full_width = device_.camera().width;
     const int step = full_width / mode_.resolutionX;
     const bool depth = sensor_ == ONI_SENSOR_DEPTH;
     const int pixel_bytes = depth ? 2 : 3;

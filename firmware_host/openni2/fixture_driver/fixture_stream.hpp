@@ -1,8 +1,9 @@
-// fixture_stream.hpp: one sensor stream (depth or colour) of the fixture device, as OpenNI2 sees it.
+// fixture_stream.hpp: one sensor stream (depth or colour) of the driver's devices (kinect_device.hpp), as
+// OpenNI2 sees it.
 //
-// A stream has the Kinect's video modes at the fixture's rate (full and half resolution), reports the
-// fields of view of the fixture's intrinsics, can mirror, and turns the fixture's full-resolution pixels
-// into OpenNI2 frames on the device's playback thread.
+// A stream has the Kinect's video modes at the camera's rate (full and half resolution), reports the
+// fields of view of the camera's intrinsics, can mirror, and turns full-resolution pixels into OpenNI2
+// frames on the device's sending thread.
 #pragma once
 
 #include <atomic>
@@ -13,11 +14,11 @@
 
 namespace amb::openni2 {
 
-class FixtureDevice;
+class KinectDevice;
 
 class FixtureStream : public oni::driver::StreamBase {
 public:
-    FixtureStream(FixtureDevice &device, OniSensorType sensor);
+    FixtureStream(KinectDevice &device, OniSensorType sensor);
 
     OniStatus start() override;
     void stop() override;
@@ -31,13 +32,13 @@ public:
     OniSensorType sensor() const { return sensor_; }
     bool started() const { return started_.load(); }
 
-    // Sends one frame made from full-resolution fixture pixels (uint16 mm or RGB888). Playback thread only.
+    // Sends one frame made from full-resolution pixels (uint16 mm or RGB888). The sending thread only.
     bool send(const void *pixels, int frame_index, std::uint64_t timestamp_us);
 
 private:
     std::uint16_t guard_pixel(const std::uint16_t *depth_mm, std::size_t pixels);
 
-    FixtureDevice &device_;
+    KinectDevice &device_;
     const OniSensorType sensor_;
     OniVideoMode mode_;
     std::atomic<bool> mirrored_{false};

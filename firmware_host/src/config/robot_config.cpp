@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "amb/host/joint_units.hpp"
+#include "toml_value_kind.hpp"
 
 namespace amb::host {
 
@@ -33,18 +34,6 @@ int RobotConfig::joint_index(std::string_view joint_name) const {
 }
 
 namespace {
-
-std::string type_name(const toml::node &node) {
-    switch (node.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    default: return "a date or time";
-    }
-}
 
 std::string number_text(double value) {
     char text[32];
@@ -113,7 +102,7 @@ private:
     }
 
     void wrong_type(const std::string &key_path, const char *wanted, const toml::node &node) {
-        fail(key_path, std::string("must be ") + wanted + ", got " + type_name(node));
+        fail(key_path, std::string("must be ") + wanted + ", got " + toml_value_kind(node));
     }
 
     const std::string &file_;
@@ -253,7 +242,7 @@ void read_joints(KeyReader &r, const toml::table &root, std::vector<JointConfig>
     if (!node) return r.fail("joint", "missing (at least one [[joint]] table)");
     const toml::array *array = node->as_array();
     if (!array || !array->is_array_of_tables())
-        return r.fail("joint", "must be an array of tables ([[joint]]), got " + type_name(*node));
+        return r.fail("joint", std::string("must be an array of tables ([[joint]]), got ") + toml_value_kind(*node));
     if (array->empty()) return r.fail("joint", "must have at least one [[joint]] table");
     std::set<std::string> names;
     std::set<int> node_ids;

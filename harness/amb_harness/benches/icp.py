@@ -1,8 +1,8 @@
 """amb bench icp: tracking the hand in one 640x480 frame with a 20k-surfel model, to convergence.
 
-The frames are the simulated robot's (noise model on): the hand model is built during the wrist turn of
-Sec. 4.2.3 and cut to 20,000 surfels (a seeded random subset); then the arm moves and each frame is
-tracked from the previous frame's true pose. Our time per frame is the whole step: the frame to a
+The frames are the simulated robot's (noise model on): the hand model is the one the chain builds
+(find_hand, centre, hand_model: runs/chain.py), read back from its models folder and cut to 20,000 surfels
+(a seeded random subset); then the arm moves and each frame is tracked from the previous frame's true pose. Our time per frame is the whole step: the frame to a
 filtered, oriented cloud (box, normals) and projective ICP to convergence, on one core (libcore is
 single-threaded). merge_ms is the time of merging one aligned frame into the 20k model.
 
@@ -27,10 +27,13 @@ from pathlib import Path
 
 import numpy as np
 
-from amb_harness.hand_model_pipeline import build_from_recording, record_arm_motion, record_wrist_turn, rotation_angle_deg
+from amb_harness.behaviours import behaviour_settings
+from amb_harness.metrics.tracking import rotation_angle_deg
 from amb_harness.paths import BUILD
 from amb_harness.peers import install_peer
-from amb_harness.robot_description import load_robot_description
+from amb_harness.robot_description import DEFAULT_ROBOT, load_robot_description
+from amb_harness.runs.arm_motion import record_arm_motion
+from amb_harness.runs.chain import run_chain
 
 DESCRIPTION = "hand tracking ms/frame (640x480, 20k surfels) against Open3D point-to-plane ICP and OpenCV ICP odometry"
 
@@ -163,23 +166,39 @@ def allocations(saved, frames, guesses, box, T_model_box):
 
 def arena_bytes(camera):
     """Memory of the tracker's components for a 64k-surfel model and 640x480 frames."""
-    from amb_harness.hand_model_pipeline import make_tracker
-    return int(make_tracker(camera, capacity=ARENA_SURFELS).memory_bytes)
+    import amb_core
+    k = amb_core.Intrinsics(fx=camera.fx, fy=camera.fy, cx=camera.cx, cy=camera.cy, width=camera.width,
+                            height=camera.height)
+    return int(amb_core.HandTracker(k, camera.depth_min_m, camera.depth_max_m, capacity=ARENA_SURFELS).memory_bytes)
+
+
+def chain_model_and_arm_motion(robot_file, seed):
+    """The tracker the chain's hand_model layer left, and the frames of an arm move after it with the true
+    pose of the model in each."""
+    import amb_core
+    recorded = {}
+
+    def record(run, world, camera):
+        recorded["tracker"] = amb_core.HandTracker.from_models(run.robot_file, str(run.folder))
+        T_hand_model = np.linalg.inv(world.frame_truth().T_cam_hand) @ recorded["tracker"].T_cam_model
+        recorded["frames"] = record_arm_motion(world, behaviour_settings(world.description)["centre"]["joints"][:2])
+        recorded["truths"] = [frame.T_cam_hand @ T_hand_model for frame in recorded["frames"]]
+
+    with tempfile.TemporaryDirectory() as folder:
+        run = run_chain(robot_file, seed, False, Path(folder) / "models", ("find_hand", "centre", "hand_model"),
+                        score=record)
+    if not run.result["ok"]:
+        raise SystemExit(f"amb bench icp: {run.result['failed_layer']} failed: {run.result['reason']}")
+    return recorded["tracker"], recorded["frames"], recorded["truths"]
 
 
 def measure(options):
-    from amb_harness.sim import SimWorld
-    description = load_robot_description(options.robot)
-    camera = description.camera
+    robot_file = str(options.robot or DEFAULT_ROBOT)
+    camera = load_robot_description(robot_file).camera
     open3d, cv2 = import_open3d(), import_opencv_contrib()
-    with SimWorld(description, seed=options.seed) as world:
-        rect, build_frames = record_wrist_turn(world, description)
-        frames = record_arm_motion(world, description)
-    tracker, _ = build_from_recording(camera, rect, build_frames)
+    tracker, frames, truths = chain_model_and_arm_motion(robot_file, options.seed)
     saved = cut_model(tracker, MODEL_SURFELS, options.seed)
     centroid = np.append(saved["positions"].mean(axis=0), 1.0)
-    T_hand0_model = np.linalg.inv(build_frames[0].T_cam_hand)
-    truths = [frame.T_cam_hand @ T_hand0_model for frame in frames]
     guesses = truths[:-1]
     frames, truths = frames[1:], truths[1:]  # each frame from the previous frame's true pose
 

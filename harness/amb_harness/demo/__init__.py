@@ -1,6 +1,6 @@
-"""The demo: the longest chain of layers that exists, run on the simulated robot, ending with a table of
-measured figures. Each layer is a module here with TITLE and run(context) -> list of Figure; the layers run
-in the order of LAYERS, each reading what the earlier ones left in the context."""
+"""The demo: one chained run of the simulated robot (chain.py: every layer of the chain, each fed by the
+ones before it), then the box of Ch. 6 in its own scene until boxes join the chain as a layer, ending with
+a table of measured figures. Each part is a module here with TITLE and run(context) -> list of Figure."""
 from dataclasses import dataclass
 
 
@@ -12,4 +12,4 @@ class Figure:
     unit: str = ""
 
 
-LAYERS = ["wave_episode", "find_and_centre", "box", "hand_model", "kinematics"]
+LAYERS = ["chain", "box"]

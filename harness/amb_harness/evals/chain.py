@@ -1,8 +1,11 @@
 """amb eval chain: the whole chain, find_hand -> centre -> hand_model -> kinematics, on seeded simulated
 worlds, each layer fed only by the ones before it (firmware_host/chain through amb_core; runs/chain.py).
 
-AMB_CHAIN_WORLDS sets the number of worlds (20), half with the wave eval's distractors; they run in
-parallel (amb_harness.scene_pool). Each world's models folder is kept in build/results/chain/. Metrics
+AMB_CHAIN_WORLDS sets the number of worlds (20; 3 with --devices), half with the wave eval's distractors;
+they run in parallel (amb_harness.scene_pool). With --devices, amb-host runs the chain as its own process
+over the simulated robot served as devices (runs/devices.py: EPOS drives on a CAN socketpair, a live
+OpenNI2 camera, the lock-step clock), and commands_outside_limits counts the moves that reached a drive
+outside the exploratory limits. Each world's models folder is kept in build/results/chain/. Metrics
 (medians over the worlds whose chain finished, unless said otherwise):
   chain_success_rate          the worlds whose chain finished every layer
   failures_by_layer           {layer: {reason: worlds}}
@@ -15,6 +18,7 @@ parallel (amb_harness.scene_pool). Each world's models folder is kept in build/r
   urdf_accepted_by_check_urdf every finished world's URDF (None where check_urdf is missing)
 """
 import os
+import shutil
 from collections import Counter, defaultdict
 
 import numpy as np
@@ -22,16 +26,23 @@ import numpy as np
 from amb_harness.measurement import RESULTS
 from amb_harness.metrics.chain import score_chain
 from amb_harness.runs.chain import run_chain
+from amb_harness.runs.devices import devices_available, run_chain_on_devices
 from amb_harness.scene_pool import run_scenes
 
 DESCRIPTION = "the chain wave -> centre -> hand model -> kinematics on seeded worlds: success, model errors"
 WORLDS = 20
+DEVICE_WORLDS = 3
 
 
 def world_outcome(job):
-    """One world of the eval, job = (robot description path or None, seed, with distractors)."""
-    robot_file, seed, distractors = job
-    run = run_chain(robot_file, seed, distractors, RESULTS / "chain" / f"world-{seed}", fresh=True, score=score_chain)
+    """One world of the eval, job = (robot description path, seed, with distractors, on devices)."""
+    robot_file, seed, distractors, devices = job
+    folder = RESULTS / "chain" / (f"devices-{seed}" if devices else f"world-{seed}")
+    if devices:
+        shutil.rmtree(folder, ignore_errors=True)
+        run = run_chain_on_devices(robot_file, seed, distractors, folder, score=score_chain)
+    else:
+        run = run_chain(robot_file, seed, distractors, folder, fresh=True, score=score_chain)
     return {"seed": seed, "distractors": distractors, "ok": run.result["ok"],
             "failed_layer": run.result["failed_layer"], "reason": run.result["reason"],
             "truth_reads": run.truth_reads_during_chain, "refused": run.refused_commands,
@@ -46,8 +57,10 @@ def median(outcomes, key):
 def measure(options):
     from amb_harness.robot_description import DEFAULT_ROBOT
     robot_file = str(options.robot or DEFAULT_ROBOT)
-    worlds = int(os.environ.get("AMB_CHAIN_WORLDS", str(WORLDS)))
-    jobs = [(robot_file, options.seed * 100003 + 70000 + i, i % 2 == 1) for i in range(worlds)]
+    if options.devices and devices_available():
+        raise SystemExit(f"amb eval chain --devices: {devices_available()}")
+    worlds = int(os.environ.get("AMB_CHAIN_WORLDS", str(DEVICE_WORLDS if options.devices else WORLDS)))
+    jobs = [(robot_file, options.seed * 100003 + 70000 + i, i % 2 == 1, options.devices) for i in range(worlds)]
     outcomes = run_scenes(world_outcome, jobs, "eval chain")
     finished = [o for o in outcomes if o["ok"]]
     failures = defaultdict(Counter)
@@ -57,6 +70,7 @@ def measure(options):
     urdf = [o.get("urdf_accepted_by_check_urdf") for o in finished]
     metrics = {
         "robot": robot_file,
+        "devices": bool(options.devices),
         "worlds": worlds,
         "worlds_with_distractors": sum(o["distractors"] for o in outcomes),
         "chain_success_rate": len(finished) / worlds,

@@ -1,95 +1,83 @@
-"""amb eval hand-model: the surfel model of the hand against the true hand mesh (Sec. 4.2.3, Sec. 4.3.3).
+"""amb eval hand-model: the chain's surfel model of the hand against the true hand mesh (Sec. 4.2.3,
+Sec. 4.3.3), and how its settings change it.
 
-The simulated robot turns its wrist through 180 degrees in front of the Kinect (noise model on), a frame
-about every degree; the model is built by tracking each frame and merging every phi_model. As in
-Sec. 4.3.3 (where MeshLab sampled a 3dMD scan), points are sampled on the true hand mesh and their
-distances to the model are measured; the distance to the model is the distance to the nearest surfel's
-disc. Only mesh points that some frame saw (inside the image, in front of nothing nearer) are measured:
-the rest of the mesh (its inside, the wrist's cut) no view could have modelled. `coverage` is the
-fraction of those seen points within 3 mm of the model.
+The chain runs find_hand, centre and hand_model in the world of --seed (runs/chain.py): the hand's box is
+the centre layer's, never the simulator's. The model is measured as in Sec. 4.3.3 (metrics/surfel_model.py:
+the seen points of the true mesh, each one's distance to the nearest disc). Each variant then reruns the
+hand_model layer alone from the same find_hand and centre files (--resume in a copy of the folder) in a
+world of the same seed, with some [behaviours.hand_model] keys overridden: the thesis's own method (every
+addition beyond it off), the removal of unconfirmed surfels, erosion radii 0-2 px, and the phi_model x
+d_max study of Fig. 4.7. The runs go in parallel (amb_harness.scene_pool).
 
 The model is written to build/results/hand_model.ply (binary PLY, readable by MeshLab and the rest).
-metrics: rms_mm (goal <= 2.0, the thesis 4 mm), surfels, build_s (simulated time of the turn), coverage,
-tracking drift at the end of the turn; the same for the thesis's own method (additions off) and for the
-confirmation-count removal of unconfirmed surfels; rms_mm for erosion radii 0-2 px; and the phi_model x
-d_max study of Fig. 4.7, rms_mm per cell (the recording replayed through each setting).
+metrics: rms_mm (goal <= 2.0, the thesis 4 mm), surfels, build_s (robot time of the layer), coverage, the
+tracker's drift by the layer's end; the same for each variant.
 """
-import time
+import shutil
 
-import numpy as np
-
-from amb_harness.hand_model_pipeline import THESIS_METHOD, build_from_recording, record_wrist_turn, rotation_angle_deg
-from amb_harness.metrics.surfel_model import MESH_SAMPLES, model_against_mesh, sample_mesh, seen_mask
-from amb_harness.paths import BUILD
-from amb_harness.robot_description import load_robot_description
+from amb_harness.behaviours import THESIS_HAND_MODEL, behaviour_settings, hand_model_overrides
+from amb_harness.measurement import RESULTS
+from amb_harness.metrics.chain import score_hand_model
+from amb_harness.robot_description import DEFAULT_ROBOT, load_robot_description
+from amb_harness.runs.chain import run_chain
+from amb_harness.scene_pool import run_scenes
 
 DESCRIPTION = "hand surfel model: RMS distance from the true hand mesh (Sec. 4.3.3), the phi_model x d_max study"
 
-MODEL_FILE = BUILD / "results" / "hand_model.ply"
+HAND_LAYERS = ("find_hand", "centre", "hand_model")
+MODEL_FILE = RESULTS / "hand_model.ply"
 PHI_MODEL_DEG = (1.0, 5.0, 10.0)
 D_MAX_M = (0.005, 0.01, 0.02)
-CONFIRMING = dict(confirm_count=2, confirm_merges=3)
 EROSION_RADII_PX = (0, 1, 2)
+FOLDER = RESULTS / "hand_model"
 
 
-def assess(tracker, frames, samples_hand, seen):
-    """rms_mm and coverage of a built model, and the tracking error at the last frame."""
-    T_hand_model = np.linalg.inv(frames[0].T_cam_hand)  # the model frame is the first frame's camera frame
-    truth = frames[-1].T_cam_hand @ T_hand_model
-    return {**model_against_mesh(tracker.positions, tracker.normals, tracker.radii, T_hand_model, samples_hand[seen]),
-            "surfels": int(tracker.surfels), "merges": tracker.merges,
-            "drift_mm": float(1000 * np.linalg.norm(truth[:3, 3] - tracker.T_cam_model[:3, 3])),
-            "drift_deg": rotation_angle_deg(truth[:3, :3].T @ tracker.T_cam_model[:3, :3])}
+def variants():
+    """name -> [behaviours.hand_model] overrides of every variant measured."""
+    chosen = {"thesis_method": THESIS_HAND_MODEL,
+              "with_unconfirmed_removed": hand_model_overrides(confirm_count=2, confirm_merges=3)}
+    for radius in EROSION_RADII_PX:
+        chosen[f"erosion_{radius}px"] = hand_model_overrides(erosion_radius_px=radius, normal_smoothing_px=radius + 1)
+    for phi in PHI_MODEL_DEG:
+        for d_max in D_MAX_M:
+            chosen[f"phi{phi:g}_dmax{1000 * d_max:g}mm"] = hand_model_overrides(phi_model_deg=phi, d_max_m=d_max)
+    return chosen
+
+
+def build(job):
+    """One hand model, job = (robot file, seed, folder, overrides); its figures against the truth."""
+    robot_file, seed, folder, overrides = job
+    resume = bool(overrides)
+    if resume:
+        shutil.rmtree(folder, ignore_errors=True)
+        shutil.copytree(FOLDER / "base", folder)
+    run = run_chain(robot_file, seed, False, folder, HAND_LAYERS, overrides, resume=resume, fresh=not resume,
+                    score=score_hand_model)
+    if not run.result["ok"]:
+        raise RuntimeError(f"amb eval hand_model: {run.result['failed_layer']} failed: {run.result['reason']}")
+    figures = run.records["hand_model"]["figures"]
+    return {**run.scores, "surfels": figures["surfels"], "merges": figures["merges"], "frames": figures["frames"],
+            "lost_frames": figures["lost_frames"], "build_s": run.records["hand_model"]["robot_time_s"],
+            "processing_s": run.records["hand_model"]["wall_time_s"]}
 
 
 def measure(options):
-    from amb_harness.sim import SimWorld
-    description = load_robot_description(options.robot)
-    camera = description.camera
-    with SimWorld(description, seed=options.seed) as world:
-        rect, frames = record_wrist_turn(world, description, keep_noise_free=True)
-        hand = world.robot_truth()
-    rng = np.random.default_rng(options.seed)
-    samples = sample_mesh(hand["hand_vertices"], hand["hand_faces"], MESH_SAMPLES, rng)
-    seen = seen_mask(samples, [(f.T_cam_hand, f.depth_noise_free_m) for f in frames[::3]], camera)
-
-    started = time.perf_counter()
-    tracker, poses = build_from_recording(camera, rect, frames)
-    build_wall_s = time.perf_counter() - started
-    result = assess(tracker, frames, samples, seen)
-    lost = sum(pose is None for pose in poses)
-    import amb_core  # after the build, which measurement.run brings up to date
+    robot_file = str(options.robot or DEFAULT_ROBOT)
+    description = load_robot_description(robot_file)
+    base = build((robot_file, options.seed, FOLDER / "base", ""))
     MODEL_FILE.parent.mkdir(parents=True, exist_ok=True)
-    amb_core.write_surfel_ply(str(MODEL_FILE), tracker.positions, tracker.normals, tracker.radii, tracker.colours,
-                              tracker.confirmations)
-
-    def rms_with(**options):
-        return assess(build_from_recording(camera, rect, frames, **options)[0], frames, samples, seen)
-
-    thesis = rms_with(**THESIS_METHOD)
-    confirming = rms_with(**CONFIRMING)
-    erosion = {f"erosion_{radius}px": rms_with(erosion_radius_px=radius, normal_smoothing_px=radius + 1)["rms_mm"]
-               for radius in EROSION_RADII_PX}
-    study = {f"phi{phi:g}_dmax{1000 * d_max:g}mm": rms_with(phi_model_deg=phi, d_max_m=d_max)["rms_mm"]
-             for phi in PHI_MODEL_DEG for d_max in D_MAX_M}
-
-    metrics = {
-        "rms_mm": result["rms_mm"],
-        "surfels": result["surfels"],
-        "build_s": float(frames[-1].time_s - frames[0].time_s),
-        "coverage": result["coverage"],
-        "merges": result["merges"],
-        "frames": len(frames),
-        "lost_frames": lost,
-        "drift_mm": result["drift_mm"],
-        "drift_deg": result["drift_deg"],
-        "seen_mesh_samples": int(seen.sum()),
-        "processing_s": build_wall_s,
-        "model_file": str(MODEL_FILE),
-        "options": tracker.options,
-        "thesis_method": thesis,
-        "with_unconfirmed_removed": confirming,
-        "erosion_rms_mm": erosion,
-        "phi_model_x_d_max_rms_mm": study,
-    }
+    shutil.copyfile(FOLDER / "base" / "hand_model.ply", MODEL_FILE)
+    # Variants whose settings are the base's are the base.
+    base_text = behaviour_settings(description)["hand_model"]
+    chosen = variants()
+    distinct = {name: text for name, text in chosen.items() if behaviour_settings(description, text)["hand_model"] != base_text}
+    results = run_scenes(build, [(robot_file, options.seed, FOLDER / name, text) for name, text in distinct.items()],
+                         "eval hand_model")
+    measured = dict(zip(distinct, results))
+    variant = {name: measured.get(name, base) for name in chosen}
+    metrics = {**base, "model_file": str(MODEL_FILE), "options": base_text,
+               "thesis_method": variant["thesis_method"],
+               "with_unconfirmed_removed": variant["with_unconfirmed_removed"],
+               "erosion_rms_mm": {name: variant[name]["rms_mm"] for name in chosen if name.startswith("erosion")},
+               "phi_model_x_d_max_rms_mm": {name: variant[name]["rms_mm"] for name in chosen if name.startswith("phi")}}
     return {"metrics": metrics, "peers": {}}

@@ -1,10 +1,10 @@
-"""amb eval kinematics: identify the arm's kinematics on the simulated robot (Sec. 4.2.4) and test the model.
+"""amb eval kinematics: the chain's kinematic model of the simulated robot (Sec. 4.2.4) against the truth.
 
-IdentifyKinematics (the onboard behaviour) sweeps every joint of the simulated robot while the hand is
-tracked (--hand-poses tracker, the default: the project's HandTracker; --hand-poses truth: the simulator's
-pose with Kinect-like noise; see kinematics/hand_poses.py), fits each axis and writes the zero-reference
-model, its DH table and a URDF into build/results/kinematics/, with the model drawn over the camera's image
-(model_axes.png, Fig. 4.10) and the grid's error histograms (grid_errors.png, Fig. 4.14). Against the simulator's truth:
+The chain runs in the world of --seed (runs/chain.py): IdentifyKinematics sweeps every joint while the
+hand is tracked by the model the hand_model layer built from the centre layer's box, and writes the
+zero-reference model, its DH table and a URDF into build/results/kinematics/, with the model drawn over
+the camera's image (model_axes.png, Fig. 4.10) and the grid's error histograms (grid_errors.png,
+Fig. 4.14). Against the simulator's truth (metrics/chain.py):
   axis_dir_err_deg_*   angle between each identified axis and the true one at the reference pose
   axis_pos_err_mm_*    distance of the identified axis point (the one nearest the hand) from the true axis,
                        over the revolute joints (a prismatic joint's axis has a direction only)
@@ -17,50 +17,49 @@ model, its DH table and a URDF into build/results/kinematics/, with the model dr
                        against the true one (Fig. 4.14)
   grid_unreached_at_limits  the grid's targets IK did not reach whose nearest attempt rests on a joint limit:
                        out of reach with the reference orientation (grid_errors.json names the joints)
-  sim_time_s           simulated robot time spent identifying (the thesis: about 20 minutes for 9 joints)
+  sim_time_s           robot time of the kinematics layer (the thesis: about 20 minutes for 9 joints)
 """
 import json
-import shutil
-import subprocess
 
-from amb_harness.kinematics import figures, hand_poses
-from amb_harness.kinematics.errors import axis_errors, grid_errors, joint_types
-from amb_harness.kinematics.sim_run import SIM_SETTINGS, IdentificationFailed, identify_and_test
+from amb_harness.kinematics import figures
+from amb_harness.kinematics.model_file import load_model
 from amb_harness.measurement import RESULTS
-from amb_harness.robot_description import load_robot_description
+from amb_harness.metrics.chain import score_chain
+from amb_harness.robot_description import DEFAULT_ROBOT, load_robot_description
+from amb_harness.runs.chain import run_chain
 
 DESCRIPTION = "kinematic identification on the simulated robot: axis errors, IK grid prediction errors"
+SCORES = ("axis_dir_err_deg_max", "axis_dir_err_deg_mean", "axis_pos_err_mm_max", "axis_pos_err_mm_mean",
+          "endpoint_axis_dir_err_deg_max", "endpoint_axis_pos_err_mm_max", "prismatic_dir_err_deg_max",
+          "axis_err_by_joint", "prismatic_joints_true", "prismatic_joints_identified", "joints_misclassified",
+          "grid_targets", "grid_reached_by_ik", "grid_unreached_at_limits", "pred_err_mm_median", "pred_err_mm_p95",
+          "pred_err_mm_max", "rot_err_deg_median", "rot_err_deg_p95", "urdf_accepted_by_check_urdf")
 
 
 def measure(options):
-    description = load_robot_description(options.robot)
+    robot_file = str(options.robot or DEFAULT_ROBOT)
+    description = load_robot_description(robot_file)
     out = RESULTS / "kinematics"
-    try:
-        run = identify_and_test(description, options.seed, SIM_SETTINGS, out, hand_poses_from=options.hand_poses)
-    except (IdentificationFailed, hand_poses.HandModelFailed) as error:
-        raise SystemExit(f"amb eval kinematics (hand poses from the {options.hand_poses}): {error}") from None
-    figures.draw_model(run.reference_rgb, run.model, description.camera, out / "model_axes.png")
-    (out / "grid_errors.json").write_text(json.dumps(run.grid) + "\n")
-    figures.draw_histograms(run.grid["translation_m"], run.grid["rotation_rad"], out / "grid_errors.png")
+    reference = {}
+
+    def score(run, world, camera):
+        reference["rgb"] = world.capture().rgb  # the joints are back at the reference pose
+        score_chain(run, world, camera)
+
+    run = run_chain(robot_file, options.seed, False, out, fresh=True, score=score)
+    if not run.result["ok"]:
+        raise SystemExit(f"amb eval kinematics: {run.result['failed_layer']} failed: {run.result['reason']}")
+    model = load_model(out / "model.json")
+    figures.draw_model(reference["rgb"], model, description.camera, out / "model_axes.png")
+    grid = run.scores["grid"]
+    (out / "grid_errors.json").write_text(json.dumps(grid) + "\n")
+    figures.draw_histograms(grid["translation_m"], grid["rotation_rad"], out / "grid_errors.png")
+    layer = run.records["kinematics"]
     metrics = {
-        "hand_poses": options.hand_poses,
-        "tracker": hand_poses.SOURCES[options.hand_poses].DESCRIPTION,
-        "joints_identified": len(run.identified),
-        "sweeps_redone": int(sum(j["attempts"] - 1 for j in run.identified)),
-        "prismatic_joints": [j["name"] for j in run.model.joints if j["type"] == "prismatic"],
-        **axis_errors(run, description),
-        **joint_types(run.model, description),
-        "grid_targets": run.grid["targets"],
-        "grid_reached_by_ik": run.grid["reached"],
-        "grid_unreached_at_limits": sum(bool(u["at_limits"]) for u in run.grid["unreached"]),
-        **grid_errors(run.grid),
-        "sim_time_s": round(run.sim_time_s, 1),
-        "urdf_accepted_by_check_urdf": check_urdf(run.paths["urdf"]),
+        "joints_identified": layer["figures"]["joints_identified"],
+        "sweeps_redone": layer["figures"]["sweeps_redone"],
+        "prismatic_joints": [j["name"] for j in model.joints if j["type"] == "prismatic"],
+        **{key: run.scores[key] for key in SCORES},
+        "sim_time_s": round(layer["robot_time_s"], 1),
     }
     return {"metrics": metrics, "peers": {}}
-
-
-def check_urdf(path):
-    if shutil.which("check_urdf") is None:
-        return None
-    return subprocess.run(["check_urdf", str(path)], capture_output=True).returncode == 0

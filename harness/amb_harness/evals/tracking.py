@@ -1,10 +1,12 @@
 """amb eval tracking: precision and accuracy of hand tracking, the experiments of Sec. 4.3.2, simulated.
 
-The hand model is built first (the wrist turn of Sec. 4.2.3). The arm then visits a grid of test poses,
-2 x 2 x 2 steps of the shoulder and elbow joints around the centred pose (the hand moving on a small 3D
-grid in camera space, as in Fig. 4.12), and the hand is tracked at the camera rate all along. At each test
-pose, with the arm at rest, 10 frames are measured. The measured point is the model's centroid carried by
-the tracked pose (a point of the hand, not the model frame's far-away origin).
+The chain builds the hand model first (find_hand, centre, hand_model: runs/chain.py); the tracker is the
+one it left in its models folder (amb_core.HandTracker.from_models). The arm then visits a grid of test
+poses, 2 x 2 x 2 steps of the first three centring joints (the robot description's [behaviours.centre])
+around the pose the chain left it in (the hand moving on a small 3D grid in camera space, as in
+Fig. 4.12), and the hand is tracked at the camera rate all along. At each test pose, with the arm at rest,
+10 frames are measured. The measured point is the model's centroid carried by the tracked pose (a point of
+the hand, not the model frame's far-away origin).
 
 - precision (Kijewski 1999: the standard deviation of repeated measurements of a fixed value): for each
   axis x, y, z of the camera, the mean over the test poses of the standard deviation of the 10 positions;
@@ -13,20 +15,27 @@ the tracked pose (a point of the hand, not the model frame's far-away origin).
 - accuracy (the mean absolute error when measuring known values): the distances between all pairs of the
   8 test points, measured against true (the thesis: 2 mm, with a spare hand on a table).
 
-The frames are recorded once and replayed through the project's tracker and through the thesis's own
-method (every addition beyond the thesis off), so both see the same frames.
+The same is measured for the thesis's own method (every addition beyond it off): its hand model is
+rebuilt from the same find_hand and centre files (--resume with overrides) in a world of the same seed,
+and the arm visits the same test poses.
 """
+import shutil
+
 import numpy as np
 
-from amb_harness.hand_model_pipeline import THESIS_METHOD, RecordedFrame, build_from_recording, record_wrist_turn
-from amb_harness.robot_description import load_robot_description
+from amb_harness.behaviours import THESIS_HAND_MODEL, behaviour_settings
+from amb_harness.measurement import RESULTS
+from amb_harness.robot_description import DEFAULT_ROBOT
+from amb_harness.runs.arm_motion import grab_frame
+from amb_harness.runs.chain import run_chain
 
 DESCRIPTION = "hand tracking precision (10 repeats on a 3D grid of poses) and accuracy (8-point distances), Sec. 4.3.2"
 
-GRID_JOINTS = ("shoulder_flexion", "shoulder_abduction", "elbow_flexion")
 GRID_STEP_RAD = 0.05
 REPEATS = 10
 MOVE_SPEED_RAD_S = 0.15
+HAND_LAYERS = ("find_hand", "centre", "hand_model")
+FOLDER = RESULTS / "tracking"
 
 
 def rotation_vector(rotation):
@@ -37,18 +46,27 @@ def rotation_vector(rotation):
     return angle * axis / (2 * np.sin(angle))
 
 
-def record_test_poses(world, description):
-    """Frames while the arm visits the grid; returns the frames and, per test pose, the indices of its
-    REPEATS frames at rest."""
+def track_test_poses(world, tracker):
+    """Moves the arm through the grid, tracking every frame; per test pose the REPEATS measured (point,
+    rotation) and the true point, and the frames lost. The model frame's place in the hand's is taken from
+    the truth at the start (the tracker's pose there and the true hand pose)."""
+    description = world.description
     dt = 1.0 / description.camera.rate_hz
     centre = world.measured_positions()
-    joints = [description.joint_names.index(name) for name in GRID_JOINTS]
+    joints = [description.joint_names.index(name) for name in behaviour_settings(description)["centre"]["joints"][:3]]
     speeds = np.full(len(centre), MOVE_SPEED_RAD_S)
-    frames, at_rest = [], []
+    T_hand_model = np.linalg.inv(world.frame_truth().T_cam_hand) @ tracker.T_cam_model
+    centroid = np.append(tracker.positions.mean(axis=0), 1.0)
+    poses, lost = [], 0
 
-    def grab():
-        frame, truth = world.capture(), world.frame_truth()
-        frames.append(RecordedFrame(frame.depth_mm, frame.rgb, frame.time, truth.T_cam_hand, None))
+    def tracked():
+        nonlocal lost
+        world.advance(dt)
+        frame = grab_frame(world)
+        if tracker.track(frame.depth_mm, frame.rgb, frame.time_s):
+            return frame, tracker.T_cam_model
+        lost += 1
+        return frame, None
 
     for corner in range(8):
         target = centre.copy()
@@ -56,34 +74,13 @@ def record_test_poses(world, description):
             target[joint] += GRID_STEP_RAD * (1 if corner >> bit & 1 else -1)
         world.command(target, speeds)
         while not world.is_settled():
-            world.advance(dt)
-            grab()
-        at_rest.append([])
-        for _ in range(REPEATS):
-            world.advance(dt)
-            at_rest[-1].append(len(frames))
-            grab()
-    return frames, at_rest
-
-
-def replay(description, rect, build_frames, test_frames, at_rest, options):
-    """Builds the model from the turn, tracks through the test poses; per test pose the REPEATS measured
-    (point, rotation) and the true point."""
-    tracker, _ = build_from_recording(description.camera, rect, build_frames, **options)
-    centroid = np.append(tracker.positions.mean(axis=0), 1.0)
-    T_hand0_model = np.linalg.inv(build_frames[0].T_cam_hand)
-    measured, lost = {}, 0
-    for index, frame in enumerate(test_frames):
-        tracked = tracker.track(frame.depth_mm, frame.rgb, frame.time_s)
-        lost += not tracked
-        measured[index] = tracker.T_cam_model if tracked else None
-    poses = []
-    for indices in at_rest:
-        seen = [measured[i] for i in indices if measured[i] is not None]
-        truth = test_frames[indices[0]].T_cam_hand @ T_hand0_model @ centroid
-        poses.append({"points": np.array([(T @ centroid)[:3] for T in seen]),
-                      "rotations": [T[:3, :3] for T in seen], "true_point": truth[:3]})
-    return poses, lost, tracker.surfels
+            tracked()
+        seen = [tracked() for _ in range(REPEATS)]
+        measured = [T for _, T in seen if T is not None]
+        truth = seen[0][0].T_cam_hand @ T_hand_model @ centroid
+        poses.append({"points": np.array([(T @ centroid)[:3] for T in measured]),
+                      "rotations": [T[:3, :3] for T in measured], "true_point": truth[:3]})
+    return poses, lost
 
 
 def precision_and_accuracy(poses):
@@ -114,19 +111,30 @@ def precision_and_accuracy(poses):
 
 
 def measure(options):
-    from amb_harness.sim import SimWorld
-    description = load_robot_description(options.robot)
-    with SimWorld(description, seed=options.seed) as world:
-        rect, build_frames = record_wrist_turn(world, description)
-        test_frames, at_rest = record_test_poses(world, description)
+    import amb_core
+    robot_file = str(options.robot or DEFAULT_ROBOT)
     metrics = {}
-    for label, chosen in (("", {}), ("thesis_method", THESIS_METHOD)):
-        poses, lost, surfels = replay(description, rect, build_frames, test_frames, at_rest, chosen)
-        figures = precision_and_accuracy(poses)
-        figures.update({"lost_frames": int(lost), "surfels": int(surfels)})
+    for label, overrides in (("", ""), ("thesis_method", THESIS_HAND_MODEL)):
+        folder = FOLDER / (label or "base")
+        if overrides:
+            shutil.rmtree(folder, ignore_errors=True)
+            shutil.copytree(FOLDER / "base", folder)
+        measured = {}
+
+        def measure_tracking(run, world, camera, measured=measured, folder=folder):
+            tracker = amb_core.HandTracker.from_models(robot_file, str(folder))
+            measured["poses"], measured["lost"] = track_test_poses(world, tracker)
+            measured["surfels"] = tracker.surfels
+
+        run = run_chain(robot_file, options.seed, False, folder, HAND_LAYERS, overrides, resume=bool(overrides),
+                        fresh=not overrides, score=measure_tracking)
+        if not run.result["ok"]:
+            raise SystemExit(f"amb eval tracking: {run.result['failed_layer']} failed: {run.result['reason']}")
+        figures = precision_and_accuracy(measured["poses"])
+        figures.update({"lost_frames": int(measured["lost"]), "surfels": int(measured["surfels"])})
         if label:
             metrics[label] = figures
         else:
             metrics.update(figures)
-    metrics.update({"test_poses": len(at_rest), "repeats": REPEATS, "frames": len(build_frames) + len(test_frames)})
+    metrics.update({"test_poses": 8, "repeats": REPEATS})
     return {"metrics": metrics, "peers": {}}

@@ -4,7 +4,7 @@ the prediction (Fig. 4.14: per-axis errors in translation and rotation)."""
 import numpy as np
 
 import amb_core
-from amb_harness.kinematics.sim_identification import FRAME_S, settle
+from amb_harness.runs.arm_motion import settle
 
 IK_OPTIONS = amb_core.IkOptions(damping=0.02, rotation_weight_m=0.1, position_tolerance_m=1e-4,
                                 rotation_tolerance_rad=1e-3, max_step=0.1, max_iterations=300)
@@ -76,7 +76,6 @@ def run_grid(world, model, T_hand_tracked, spacing_m=0.08, steps=3, margin_rad=0
             continue
         results["reached"] += 1
         world.command(readings)
-        world.advance(FRAME_S)
         settle(world)
         predicted = chain.forward(world.measured_positions())
         truth = world.frame_truth().T_cam_hand @ T_hand_tracked

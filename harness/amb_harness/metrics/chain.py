@@ -2,73 +2,100 @@
 
 hand model   rms_mm and coverage of the surfel model against the true hand mesh (metrics.surfel_model),
              its frame placed by the truth of the layer's first frame (the model's frame is that frame's
-             camera frame), the mesh points seen in every VIEW_EVERY-th frame of the layer measured
+             camera frame), the mesh points seen in every VIEW_EVERY-th frame of the layer measured; the
+             tracker's drift by the layer's end (its pose in hand_model.json against the truth there)
 kinematics   every identified axis against the true one at the layer's reference pose (kinematics.errors),
              the model's predictions over a 3D grid of targets reached by IK (Fig. 4.12, 4.14), and whether
              check_urdf accepts the URDF
 """
 import shutil
 import subprocess
+from types import SimpleNamespace
 
 import numpy as np
 
-from amb_harness.kinematics.errors import axis_errors, grid_errors
+from amb_harness.kinematics.errors import axis_errors, grid_errors, joint_types
 from amb_harness.kinematics.grid_test import run_grid
 from amb_harness.kinematics.model_file import load_model
 from amb_harness.kinematics.true_axes import true_axes_in_camera
 from amb_harness.metrics.surfel_model import MESH_SAMPLES, model_against_mesh, sample_mesh, seen_mask
+from amb_harness.metrics.tracking import rotation_angle_deg
 from amb_harness.runs.chain import hand_model_state
 
 VIEW_EVERY = 6
 GRID_STEPS = 3
 
 
-class _Identified:
-    """What kinematics.errors.axis_errors reads of a run: the model and the true axes (the chain's records
-    hold no endpoint screws, so those metrics are None)."""
-
-    def __init__(self, model, true_axes):
-        self.model, self.true_axes, self.identified = model, true_axes, []
-
-
 def layer_frames(camera, record):
-    """The (time, readings) noted for the frames of a layer's record."""
+    """The (time, readings) a NotingCamera noted for the frames of a layer's record."""
     start, end = record["robot_start_s"], record["robot_start_s"] + record["robot_time_s"]
     return [(t, q) for t, q in camera.noted if start < t <= end + 1e-9]
 
 
-def score_chain(run, world, camera):
-    """Fills run.scores with the hand model's and the kinematics' errors, for the layers that finished."""
+def finished(run, layer):
+    record = run.records.get(layer)
+    return record if record is not None and record["status"] == "ok" else None
+
+
+def T_hand_model(run, world, camera):
+    """Where the hand model's frame (the camera frame of the layer's first frame) sits in the true hand's."""
+    first_time, first_readings = layer_frames(camera, run.records["hand_model"])[0]
+    T_cam_hand, _ = world.truth_at(first_time, first_readings + world.robot_truth()["homing_offsets"])
+    return np.linalg.inv(T_cam_hand)
+
+
+def score_hand_model(run, world, camera):
+    """rms_mm, coverage, seen_mesh_samples, drift_mm and drift_deg of the chain's hand model."""
     import amb_core
-    records = run.records
-    description = world.description
+    record = finished(run, "hand_model")
+    if record is None:
+        return
     truth = world.robot_truth()
     offsets = truth["homing_offsets"]
-    hand = records.get("hand_model")
-    if hand is None or hand["status"] != "ok":
-        return
-    frames = layer_frames(camera, hand)
-    first_time, first_readings = frames[0]
-    T_cam_hand_first, _ = world.truth_at(first_time, first_readings + offsets)
-    T_hand_model = np.linalg.inv(T_cam_hand_first)
+    frames = layer_frames(camera, record)
     views = [world.truth_at(t, q + offsets) for t, q in frames[::VIEW_EVERY]]
     samples = sample_mesh(truth["hand_vertices"], truth["hand_faces"], MESH_SAMPLES, np.random.default_rng(run.seed))
-    seen = seen_mask(samples, views, description.camera)
+    seen = seen_mask(samples, views, world.description.camera)
     surfels = amb_core.read_surfel_ply(str(run.folder / "hand_model.ply"))
-    run.scores.update(model_against_mesh(surfels["positions"], surfels["normals"], surfels["radii"].ravel(), T_hand_model,
+    placed = T_hand_model(run, world, camera)
+    run.scores.update(model_against_mesh(surfels["positions"], surfels["normals"], surfels["radii"].ravel(), placed,
                                          samples[seen]))
-    kinematics = records.get("kinematics")
-    if kinematics is None or kinematics["status"] != "ok":
+    # The tracker's pose at the layer's end against the truth there (the model frame carried by each).
+    last_time, last_readings = frames[-1]
+    T_cam_hand_end, _ = world.truth_at(last_time, last_readings + offsets)
+    true_end = T_cam_hand_end @ placed
+    tracked = hand_model_state(run.folder)["T_cam_model"]
+    run.scores.update({"seen_mesh_samples": int(seen.sum()),
+                       "drift_mm": float(1000 * np.linalg.norm(true_end[:3, 3] - tracked[:3, 3])),
+                       "drift_deg": rotation_angle_deg(true_end[:3, :3].T @ tracked[:3, :3])})
+
+
+def score_kinematics(run, world, camera):
+    """The identified axes against the true ones, the IK grid's prediction errors and check_urdf."""
+    record = finished(run, "kinematics")
+    if record is None:
         return
+    description = world.description
     model = load_model(run.folder / "model.json")
-    reference_true = np.asarray(hand["readings"]) + offsets  # the kinematics layer starts where hand_model ended
-    identified = _Identified(model, true_axes_in_camera(world, reference_true))
-    errors = axis_errors(identified, description)
-    run.scores.update({key: errors[key] for key in ("axis_dir_err_deg_max", "axis_pos_err_mm_max", "axis_err_by_joint")})
-    T_hand_tracked = T_hand_model @ hand_model_state(run.folder)["T_model_hand"]
+    # The layer's reference pose: where the layer before it left the joints.
+    reference_true = np.asarray(run.records["hand_model"]["readings"]) + world.robot_truth()["homing_offsets"]
+    endpoints = [SimpleNamespace(name=j["name"], endpoints=SimpleNamespace(**j["endpoint"]))
+                 for j in record["figures"]["joints"]]
+    identified = SimpleNamespace(model=model, true_axes=true_axes_in_camera(world, reference_true),
+                                 identified=[{"name": e.name, "endpoints": e.endpoints} for e in endpoints])
+    run.scores.update(axis_errors(identified, description))
+    run.scores.update(joint_types(model, description))
+    T_hand_tracked = T_hand_model(run, world, camera) @ hand_model_state(run.folder)["T_model_hand"]
     grid = run_grid(world, model, T_hand_tracked, steps=GRID_STEPS, seed=run.seed)
-    run.scores.update({"grid_targets": grid["targets"], "grid_reached_by_ik": grid["reached"], **grid_errors(grid)})
+    run.scores.update({"grid_targets": grid["targets"], "grid_reached_by_ik": grid["reached"],
+                       "grid_unreached_at_limits": sum(bool(u["at_limits"]) for u in grid["unreached"]),
+                       **grid_errors(grid), "grid": grid})
     run.scores["urdf_accepted_by_check_urdf"] = check_urdf(run.folder / "model.urdf")
+
+
+def score_chain(run, world, camera):
+    score_hand_model(run, world, camera)
+    score_kinematics(run, world, camera)
 
 
 def check_urdf(path):

@@ -6,7 +6,7 @@ from scipy.spatial.transform import Rotation
 
 from amb_harness.evals import tracking
 from amb_harness.metrics import surfel_model
-from amb_harness.hand_model_pipeline import RecordedFrame, tracking_errors
+from amb_harness.metrics.tracking import tracking_errors
 
 
 def test_distance_to_a_disc_is_along_its_normal_inside_and_to_its_rim_outside():
@@ -55,16 +55,15 @@ def test_tracking_errors_are_the_model_points_offset_and_the_rotation_left_over(
         T[:3, :3], T[:3, 3] = Rotation.from_rotvec(rotvec).as_matrix(), translation
         return T
 
-    frames = [RecordedFrame(None, None, 0.1 * k, pose(rng.normal(0, 0.3, 3), rng.normal(0, 0.1, 3) + [0, 0, 0.8]), None)
-              for k in range(4)]
-    T_hand0_model = np.linalg.inv(frames[0].T_cam_hand)
+    truths = [pose(rng.normal(0, 0.3, 3), rng.normal(0, 0.1, 3) + [0, 0, 0.8]) for _ in range(4)]
+    T_hand0_model = np.linalg.inv(truths[0])
     turn, shift = np.array([0.0, 0.0, np.radians(0.5)]), np.array([0.001, -0.002, 0.003])
     model_point = np.array([0.02, 0.01, 0.75])
     # Each tracked pose rotates the model by `turn` about model_point, then shifts it by `shift` in the camera.
     about_point = pose(np.zeros(3), model_point) @ pose(turn, np.zeros(3)) @ pose(np.zeros(3), -model_point)
-    tracked = [pose(np.zeros(3), shift) @ f.T_cam_hand @ T_hand0_model @ about_point for f in frames]
+    tracked = [pose(np.zeros(3), shift) @ T @ T_hand0_model @ about_point for T in truths]
     tracked[2] = None  # a lost frame
-    translation, rotation = tracking_errors(tracked, frames[0], frames, model_point)
+    translation, rotation = tracking_errors(tracked, truths, T_hand0_model, model_point)
     assert translation.shape == rotation.shape == (3, 3)
     np.testing.assert_allclose(translation, np.tile(shift, (3, 1)), atol=1e-12)
     np.testing.assert_allclose(rotation, np.tile(turn, (3, 1)), atol=1e-12)

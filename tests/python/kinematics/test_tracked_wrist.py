@@ -1,7 +1,7 @@
-"""The project's tracker on BERT's wrist, against the simulator's truth: with the hand model built by the
-wrist turn and cleared of the wrist cover (kinematics/hand_poses.TrackedHand), the turns of the wrist's
-flexion and deviation are tracked at their true size and about their true axis (the cover, left in the
-model, holds them short of the truth)."""
+"""The project's tracker on BERT's wrist, against the simulator's truth: with the hand model the chain
+built (find_hand, centre, hand_model, the wrist cover removed by the distal turns), the turns of the
+wrist's flexion and deviation are tracked at their true size and about their true axis (the cover, left in
+the model, holds them short of the truth)."""
 import numpy as np
 import pytest
 
@@ -9,11 +9,11 @@ amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built 
 
 from scipy.spatial.transform import Rotation  # noqa: E402
 
-from amb_harness.hand_model_pipeline import joint_motion  # noqa: E402
-from amb_harness.kinematics.hand_poses import TrackedHand  # noqa: E402
-from amb_harness.robot_description import load_robot_description  # noqa: E402
-from amb_harness.sim import SimWorld  # noqa: E402
+from amb_harness.paths import ROBOTS  # noqa: E402
+from amb_harness.runs.arm_motion import move_and_record  # noqa: E402
+from amb_harness.runs.chain import run_chain  # noqa: E402
 
+BERT = ROBOTS / "bert" / "bert.toml"
 TURN_RAD = 0.3
 SPEED_RAD_S = 0.2
 MIN_TRUE_TURN_RAD = np.radians(5.0)
@@ -22,27 +22,31 @@ MAX_AXIS_ERROR_DEG = 0.6
 
 
 @pytest.fixture(scope="module")
-def tracked_turns():
+def tracked_turns(tmp_path_factory):
     """Per distal joint: the tracked and true rotation vectors (camera frame) of the hand from its pose at
     the start of the joint's turn, for each frame of a turn up, down and back."""
-    description = load_robot_description()
     turns = {}
-    with SimWorld(description, seed=0) as world:
-        hand = TrackedHand(world, seed=0)
+
+    def turn_the_wrist(run, world, camera):
+        tracker = amb_core.HandTracker.from_models(run.robot_file, str(run.folder))
+        names = world.description.joint_names
+        speeds = np.full(len(names), SPEED_RAD_S)
         for name in ("wrist_flexion", "wrist_deviation"):
-            joint = description.joint_names.index(name)
             start = world.measured_positions()
-            tracked_start = hand.observe()
-            true_start = world.frame_truth().T_cam_hand @ hand.T_hand_tracked
+            tracked_start, true_start = tracker.T_cam_model, world.frame_truth().T_cam_hand
             tracked, true = [], []
             for turn in (TURN_RAD, -TURN_RAD, 0.0):
-                for _ in joint_motion(world, description, joint, start, turn, SPEED_RAD_S):
-                    pose = hand.observe()
-                    assert pose is not None, f"{name}: the tracker lost the hand"
-                    truth = world.frame_truth().T_cam_hand @ hand.T_hand_tracked
-                    tracked.append(Rotation.from_matrix(pose[:3, :3] @ tracked_start[:3, :3].T).as_rotvec())
-                    true.append(Rotation.from_matrix(truth[:3, :3] @ true_start[:3, :3].T).as_rotvec())
+                target = start.copy()
+                target[names.index(name)] += turn
+                for frame in move_and_record(world, target, speeds):
+                    assert tracker.track(frame.depth_mm, frame.rgb, frame.time_s), f"{name}: the tracker lost the hand"
+                    tracked.append(Rotation.from_matrix(tracker.T_cam_model[:3, :3] @ tracked_start[:3, :3].T).as_rotvec())
+                    true.append(Rotation.from_matrix(frame.T_cam_hand[:3, :3] @ true_start[:3, :3].T).as_rotvec())
             turns[name] = (np.array(tracked), np.array(true))
+
+    run = run_chain(BERT, 0, False, tmp_path_factory.mktemp("wrist") / "models", ("find_hand", "centre", "hand_model"),
+                    score=turn_the_wrist)
+    assert run.result["ok"], run.result["reason"]
     return turns
 
 

@@ -1,6 +1,6 @@
-"""The second arm, a UR5 on the table before a fixed Kinect (robots/ur5), identified with the project's
-tracker against the simulator's truth: IdentifyKinematics sweeps its six joints at the eval's speed and
-every axis comes out where it is. Two parts of the pipeline carry this arm: the hand model's build removes
+"""The second arm, a UR5 on the table before a fixed Kinect (robots/ur5), identified by the whole chain
+against the simulator's truth: the hand found by its wave and centred, its model built, IdentifyKinematics
+sweeping the six joints at the robot file's settings, and every axis comes out where it is. Two parts of the pipeline carry this arm: the hand model's build removes
 the wrist 2 housing, which the wrist turn does not turn (left there, it tilts the wrist's tracked turn off
 its axis), and the axis fit takes the joints' angles from their readings (with the tracked rotations' angles
 the long levers turn a slightly short tracked turn of the shoulder lift into millimetres off its axis)."""
@@ -12,12 +12,10 @@ import pytest
 amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
 
 from amb_harness.kinematics.errors import angle_deg  # noqa: E402
-from amb_harness.kinematics.hand_poses import TrackedHand  # noqa: E402
-from amb_harness.kinematics.sim_identification import identify  # noqa: E402
-from amb_harness.kinematics.sim_run import MAX_SIM_TIME_S, SIM_SETTINGS  # noqa: E402
+from amb_harness.kinematics.model_file import load_model  # noqa: E402
 from amb_harness.kinematics.true_axes import line_distance, true_axes_in_camera  # noqa: E402
 from amb_harness.robot_description import load_robot_description  # noqa: E402
-from amb_harness.sim import SimWorld  # noqa: E402
+from amb_harness.runs.chain import run_chain  # noqa: E402
 
 UR5 = Path(__file__).resolve().parents[3] / "robots" / "ur5" / "ur5.toml"
 MAX_AXIS_POSITION_MM = 2.0   # amb eval kinematics' target
@@ -28,18 +26,23 @@ MAX_AXIS_DIRECTION_DEG = 0.6
 
 
 @pytest.fixture(scope="module")
-def identified():
-    """(joint name, fitted direction, fitted point, true direction, true point) per joint."""
-    description = load_robot_description(UR5)
-    with SimWorld(description, seed=0) as world:
-        hand = TrackedHand(world, seed=0)
-        initial = world.true_positions()
-        behaviour, _ = identify(world, hand, SIM_SETTINGS, MAX_SIM_TIME_S)
-        assert behaviour.progress == "done", behaviour.error
-        truth = true_axes_in_camera(world, initial)
-    index = {name: i for i, name in enumerate(description.joint_names)}
-    return [(j["name"], np.asarray(j["fit"].joint.direction), np.asarray(j["fit"].joint.point),
-             *truth[index[j["name"]]]) for j in behaviour.joints]
+def identified(tmp_path_factory):
+    """(joint name, fitted direction, fitted point, true direction, true point) per joint, in sweep order."""
+    found = []
+
+    def against_truth(run, world, camera):
+        if not run.result["ok"]:
+            return
+        model = load_model(run.folder / "model.json")
+        reference = np.asarray(run.records["hand_model"]["readings"]) + world.robot_truth()["homing_offsets"]
+        truth = true_axes_in_camera(world, reference)
+        for joint in sorted(model.joints, key=lambda j: j["robot_joint"]):
+            found.append((joint["name"], np.asarray(joint["direction"]), np.asarray(joint["point"]),
+                          *truth[joint["robot_joint"]]))
+
+    run = run_chain(UR5, 0, False, tmp_path_factory.mktemp("ur5") / "models", score=against_truth)
+    assert run.result["ok"], run.result["reason"]
+    return found
 
 
 def test_every_joint_of_the_ur5_is_identified(identified):
