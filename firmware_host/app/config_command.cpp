@@ -1,15 +1,23 @@
-// config_command.cpp: amb-host config check FILE, a robot description checked and summarised.
+// config_command.cpp: amb-host config check FILE, a robot description checked and summarised, with its
+// [behaviours] tables as the chain reads them (amb-host run needs them; the CAN tools do not).
 #include <cstdio>
 #include <cstring>
 
 #include "amb/host/joint_units.hpp"
 #include "amb/host/robot_config.hpp"
+#include "behaviour_settings.hpp"
 #include "commands.hpp"
 
 namespace amb::host::app {
 namespace {
 
 constexpr const char *usage = "usage: amb-host config check FILE\n";
+
+std::string joined(const std::vector<std::string> &names) {
+    std::string text;
+    for (const std::string &name : names) text += (text.empty() ? "" : ", ") + name;
+    return text;
+}
 
 void print_summary(const RobotConfig &config) {
     const CameraConfig &cam = config.camera;
@@ -51,6 +59,17 @@ int run_config(int argc, char **argv) {
         return exit_failure;
     }
     print_summary(config);
+    if (config.behaviours_toml.empty()) {
+        std::printf("no [behaviours] tables: amb-host run cannot build models with this robot\n");
+        return exit_ok;
+    }
+    BehaviourSettings settings;
+    if (const Status s = read_behaviour_settings(config, "", settings); !s) {
+        std::fprintf(stderr, "amb-host: %s\n", s.message().c_str());
+        return exit_failure;
+    }
+    std::printf("behaviours: find_hand waves %s; centre moves %s\n", settings.find_hand.wave_joint.c_str(),
+                joined(settings.centre.joints).c_str());
     return exit_ok;
 }
 

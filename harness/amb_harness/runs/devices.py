@@ -1,11 +1,16 @@
 """The simulated robot served as devices to amb-host run in its own process (hardware in the loop).
 
 amb-host sees only devices: the EPOS drives on a CAN socketpair (amb_core.SimulatedDrives, whose motors are
-the world's joints, epos_sim_robot.WorldJoints), the Kinect as a live device of the project's OpenNI2
-driver (a Unix socket it connects to, firmware_host/openni2/live_protocol.hpp), and its clock in lock-step
-with the world's (firmware_host/can/lockstep_clock.hpp): the host's every wait is a request that moves the
-world, the drives and the camera on, so the run is the same however slowly the machine renders. The chain
-that runs is the onboard program's own; the harness answers its clock and renders its frames.
+the world's joints, epos_sim_robot.WorldJoints) and the Kinect as a live device of the project's OpenNI2
+driver (a Unix socket it connects to, firmware_host/openni2/live_protocol.hpp). The chain that runs is the
+onboard program's own. Two clocks:
+- lock-step (the default): the host's clock is the world's (firmware_host/can/lockstep_clock.hpp); its every
+  wait is a request that moves the world, the drives and the camera on, so the run is the same however
+  slowly the machine renders;
+- real time: the host runs on its monotonic clock, as on the robot, and the world follows the wall clock,
+  the drives stepped to the time elapsed and a frame rendered every camera period. This holds only where
+  the machine renders and steps faster than real time; where it does not, the drives answer late and the
+  host's watchdogs halt the robot with the reason, as they would on a robot whose bus is overloaded.
 
 The camera's frames are noted with the robot's readings at each, for scoring as runs/chain.py does.
 """
@@ -79,12 +84,22 @@ class DeviceServer:
         self.noted = []            # (time, joint readings) of every frame sent
         self.on_frame = None       # called with the server after each frame sent (a test's fault)
 
-    def host_arguments(self):
-        return ["--can", f"fd:{self.can_host.fileno()}", "--lockstep", f"fd:{self.clock_host.fileno()}",
-                "--camera", f"amb-live:{self.camera_path}"]
+    def host_arguments(self, real_time=False):
+        clock = [] if real_time else ["--lockstep", f"fd:{self.clock_host.fileno()}"]
+        return ["--can", f"fd:{self.can_host.fileno()}", *clock, "--camera", f"amb-live:{self.camera_path}"]
 
     def pass_fds(self):
         return self.can_host.fileno(), self.clock_host.fileno()
+
+    def serve_in_real_time(self, process):
+        """Steps the drives and renders the camera with the wall clock until the host exits."""
+        self.can_host.close()
+        self.clock_host.close()
+        started = time.monotonic()
+        while process.poll() is None:
+            if self.camera is None and select.select([self.listener], [], [], 0)[0]:
+                self._connect_camera()
+            self._advance(time.monotonic() - started)
 
     def serve(self, process):
         """Answers the host's clock and renders its camera until it exits."""
@@ -172,17 +187,18 @@ def chain_result(folder, layers, returncode):
 
 
 def run_chain_on_devices(robot_file, seed, distractors, folder, layers=(), settings=(), resume=False, score=None,
-                         on_frame=None):
+                         on_frame=None, real_time=False):
     """amb-host run, its own process, on the world of seed served as devices (runs/chain.run_chain's world);
     settings: --set TABLE.KEY=VALUE strings; on_frame(server, host process) after every frame sent, for a
-    test's faults; score(run, world, server) as runs/chain's."""
+    test's faults; score(run, world, server) as runs/chain's; real_time: the world follows the wall clock
+    rather than the host's lock-step requests."""
     description = load_robot_description(robot_file)
     scene = make_scene(description, seed, distractors)
     with tempfile.TemporaryDirectory() as scratch, \
             SimWorld(description, seed=seed, scene=scene.scene, start_positions=scene.start_positions) as world:
         server = DeviceServer(world, description.path, scratch)
         command = [str(WITH_DRIVER), str(DRIVER), str(HOST), "run", "--robot", str(description.path), "--out",
-                   str(folder), *server.host_arguments()]
+                   str(folder), *server.host_arguments(real_time)]
         if layers:
             command += ["--layers", ",".join(layers)]
         if resume:
@@ -196,7 +212,7 @@ def run_chain_on_devices(robot_file, seed, distractors, folder, layers=(), setti
             if on_frame is not None:
                 server.on_frame = lambda s: on_frame(s, process)
             try:
-                server.serve(process)
+                (server.serve_in_real_time if real_time else server.serve)(process)
                 returncode = process.wait(timeout=60)
             finally:
                 if process.poll() is None:

@@ -104,3 +104,42 @@ def test_can_decode_names_a_missing_file(amb_host, tmp_path):
     result = run(amb_host, "can", "decode", tmp_path / "absent.pcapng")
     assert result.returncode == 1
     assert "absent.pcapng: cannot be read" in result.stderr
+
+
+def test_config_check_reads_the_behaviours_as_the_chain_does(amb_host, repo_root, tmp_path):
+    bert = repo_root / "robots" / "bert" / "bert.toml"
+    result = run(amb_host, "config", "check", bert)
+    assert result.returncode == 0, result.stderr
+    assert "behaviours: find_hand waves wrist_flexion; centre moves shoulder_flexion, " in result.stdout
+    bad = tmp_path / "bert.toml"
+    bad.write_text(bert.read_text().replace('wave_joint = "wrist_flexion"', 'wave_joint = "tail"'))
+    result = run(amb_host, "config", "check", bad)
+    assert result.returncode == 1
+    assert result.stderr.strip() == f"amb-host: {bad}: behaviours.find_hand.wave_joint: 'tail' is not a joint of the file"
+
+
+def test_run_lists_its_options_and_refuses_an_incomplete_command_line(amb_host):
+    result = run(amb_host, "run", "--help")
+    assert result.returncode == 0
+    for option in ("--robot", "--can", "--camera", "--out", "--layers", "--resume", "--set", "--lockstep"):
+        assert option in result.stdout
+    result = run(amb_host, "run", "--robot", "robots/bert/bert.toml")
+    assert result.returncode == 2
+    assert "--robot, --can, --camera and --out are needed" in result.stderr
+    result = run(amb_host, "run", "--set", "turn_rad")
+    assert result.returncode == 2 and "bad option '--set turn_rad'" in result.stderr
+
+
+def test_run_checks_settings_and_devices_before_moving_anything(amb_host, repo_root, tmp_path):
+    bert = repo_root / "robots" / "bert" / "bert.toml"
+    common = ["run", "--robot", bert, "--camera", "", "--out", tmp_path / "models"]
+    result = run(amb_host, *common, "--can", "fd:0", "--set", "hand_model.turn_rad=-1")
+    assert result.returncode == 1
+    assert result.stderr.strip() == (f"amb-host run: {bert}: behaviours.hand_model.turn_rad: must be in "
+                                      "(0.0, 3.1415926535897931], got -1.0")
+    result = run(amb_host, *common, "--can", "fd:0")
+    assert result.returncode == 1
+    assert result.stderr.strip() == "amb-host run: --can fd:0: not an open SOCK_SEQPACKET socket"
+    result = run(amb_host, *common, "--can", "fd:zero")
+    assert result.returncode == 1 and "fd:N needs a file descriptor number" in result.stderr
+    assert not (tmp_path / "models").exists()
