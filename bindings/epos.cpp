@@ -130,9 +130,9 @@ private:
 // The drives of a robot description on the node end of a CAN socket, their motors a Python joint model.
 class SimulatedDrives {
 public:
-    SimulatedDrives(const host::RobotConfig &config, ::py::object joint_model, int fd)
+    SimulatedDrives(const host::RobotConfig &config, ::py::object joint_model, host::can::CanBus bus)
         : model_(std::move(joint_model), config.joints.size()),
-          drives_(host::epos::SimulatedDrives::create(config, model_, host::can::CanBus::adopt_socket(fd))) {}
+          drives_(host::epos::SimulatedDrives::create(config, model_, std::move(bus))) {}
 
     bool advance_until(double until_s) {
         const bool wrote = drives_->network->advance_until(until_s);
@@ -177,10 +177,18 @@ void bind_epos(::py::module_ &m) {
         "A robot's simulated EPOS nodes on the far end of a CAN socket, for a master in another process; the nodes' "
         "motors are the joints of joint_model, as SimulatedEposRobot's")
         .def(::py::init([](const std::string &description, ::py::object joint_model, int fd) {
-                 return std::make_unique<SimulatedDrives>(robot_config(description), std::move(joint_model), fd);
+                 return std::make_unique<SimulatedDrives>(robot_config(description), std::move(joint_model),
+                                                          host::can::CanBus::adopt_socket(fd));
              }),
              ::py::arg("description"), ::py::arg("joint_model"), ::py::arg("fd"),
              "fd: the nodes' end of a SOCK_SEQPACKET socketpair carrying struct can_frame; the drives close it")
+        .def_static("on_interface", [](const std::string &description, ::py::object joint_model, const std::string &interface) {
+                 host::can::CanBus bus;
+                 raise(host::can::CanBus::open_socketcan(interface, bus));
+                 return std::make_unique<SimulatedDrives>(robot_config(description), std::move(joint_model), std::move(bus));
+             },
+             ::py::arg("description"), ::py::arg("joint_model"), ::py::arg("interface"),
+             "the drives on a SocketCAN interface (vcan0), where the master opens the same interface")
         .def("advance_until", &SimulatedDrives::advance_until, ::py::arg("until_s"),
              "steps the nodes and the joint model towards until_s; True as soon as a node wrote a frame to the master")
         .def_property_readonly("now_s", &SimulatedDrives::now_s, "the drives' simulated time, seconds")

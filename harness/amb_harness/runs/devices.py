@@ -66,14 +66,20 @@ class LimitWatchingJoints(WorldJoints):
 class DeviceServer:
     """The world's drives, camera and clock, served to one amb-host process."""
 
-    def __init__(self, world, robot_file, scratch):
+    def __init__(self, world, robot_file, scratch, can_interface=None):
+        """can_interface: a SocketCAN interface (vcan0) both ends open; None: a socketpair."""
         import amb_core
         self.world = world
         self.period_s = 1.0 / world.description.camera.rate_hz
-        self.can_host, can_drives = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
         self.clock_host, self.clock = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
         self.joints = LimitWatchingJoints(world)
-        self.drives = amb_core.SimulatedDrives(str(robot_file), self.joints, can_drives.detach())
+        self.can_interface = can_interface
+        if can_interface is None:
+            self.can_host, can_drives = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+            self.drives = amb_core.SimulatedDrives(str(robot_file), self.joints, can_drives.detach())
+        else:
+            self.can_host = None
+            self.drives = amb_core.SimulatedDrives.on_interface(str(robot_file), self.joints, can_interface)
         self.camera_path = Path(scratch) / "kinect.sock"
         self.listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
         self.listener.bind(str(self.camera_path))
@@ -86,15 +92,20 @@ class DeviceServer:
 
     def host_arguments(self, real_time=False):
         clock = [] if real_time else ["--lockstep", f"fd:{self.clock_host.fileno()}"]
-        return ["--can", f"fd:{self.can_host.fileno()}", *clock, "--camera", f"amb-live:{self.camera_path}"]
+        can = self.can_interface or f"fd:{self.can_host.fileno()}"
+        return ["--can", can, *clock, "--camera", f"amb-live:{self.camera_path}"]
 
     def pass_fds(self):
-        return self.can_host.fileno(), self.clock_host.fileno()
+        return tuple(s.fileno() for s in (self.can_host, self.clock_host) if s is not None)
+
+    def _close_host_ends(self):
+        for s in (self.can_host, self.clock_host):
+            if s is not None:
+                s.close()
 
     def serve_in_real_time(self, process):
         """Steps the drives and renders the camera with the wall clock until the host exits."""
-        self.can_host.close()
-        self.clock_host.close()
+        self._close_host_ends()
         started = time.monotonic()
         while process.poll() is None:
             if self.camera is None and select.select([self.listener], [], [], 0)[0]:
@@ -103,8 +114,7 @@ class DeviceServer:
 
     def serve(self, process):
         """Answers the host's clock and renders its camera until it exits."""
-        self.can_host.close()
-        self.clock_host.close()
+        self._close_host_ends()
         heard = time.monotonic()
         while True:
             waiting = [self.clock] + ([self.listener] if self.camera is None else [])
@@ -187,16 +197,17 @@ def chain_result(folder, layers, returncode):
 
 
 def run_chain_on_devices(robot_file, seed, distractors, folder, layers=(), settings=(), resume=False, score=None,
-                         on_frame=None, real_time=False):
+                         on_frame=None, real_time=False, can_interface=None):
     """amb-host run, its own process, on the world of seed served as devices (runs/chain.run_chain's world);
     settings: --set TABLE.KEY=VALUE strings; on_frame(server, host process) after every frame sent, for a
     test's faults; score(run, world, server) as runs/chain's; real_time: the world follows the wall clock
-    rather than the host's lock-step requests."""
+    rather than the host's lock-step requests; can_interface: the drives and the host on a SocketCAN interface
+    (vcan0) rather than a socketpair."""
     description = load_robot_description(robot_file)
     scene = make_scene(description, seed, distractors)
     with tempfile.TemporaryDirectory() as scratch, \
             SimWorld(description, seed=seed, scene=scene.scene, start_positions=scene.start_positions) as world:
-        server = DeviceServer(world, description.path, scratch)
+        server = DeviceServer(world, description.path, scratch, can_interface)
         command = [str(WITH_DRIVER), str(DRIVER), str(HOST), "run", "--robot", str(description.path), "--out",
                    str(folder), *server.host_arguments(real_time)]
         if layers:

@@ -3,6 +3,7 @@ a CAN socketpair, a live OpenNI2 camera through the project's driver, the lock-s
 the hand model through these device paths alone; SIGTERM during a sweep and a node lost mid-sweep each end
 with a clear error, the joints stopped, nothing outside the limits, the earlier layers' files intact."""
 import shutil
+from pathlib import Path
 
 import pytest
 
@@ -73,3 +74,11 @@ def test_a_node_lost_mid_sweep_halts_the_host_naming_it(devices_run, tmp_path):
     run = rerun_with_fault(devices_run, tmp_path / "models", lambda server, process: server.drives.lose_node(6))
     assert run.returncode == 1
     assert run.records["hand_model"]["reason"].startswith("the robot halted: joint 6 (wrist_pronation, node 7): ")
+
+
+def test_the_drives_and_amb_host_meet_on_a_vcan_interface_where_the_kernel_has_one(tmp_path):
+    if not Path("/sys/class/net/vcan0").exists():
+        pytest.skip("the kernel here has no vcan0 (ip link add vcan0 type vcan); the socketpair runs above")
+    run = run_chain_on_devices(BERT, SEED, False, tmp_path / "models", ("find_hand",), can_interface="vcan0")
+    assert run.returncode == 0, run.stderr
+    assert run.records["find_hand"]["figures"]["outcome"] == "found"
