@@ -5,7 +5,7 @@ AMB_CHAIN_WORLDS sets the number of worlds (20; 3 with --devices), half with the
 they run in parallel (amb_harness.scene_pool). With --devices, amb-host runs the chain as its own process
 over the simulated robot served as devices (runs/devices.py: EPOS drives on a CAN socketpair, a live
 OpenNI2 camera, the lock-step clock), and commands_outside_limits counts the moves that reached a drive
-outside the exploratory limits. Each world's models folder is kept in build/results/chain/. Metrics
+outside the exploratory limits. Each world's models folder is kept in build/results/chain/ROBOT/. Metrics
 (medians over the worlds whose chain finished, unless said otherwise):
   chain_success_rate          the worlds whose chain finished every layer
   failures_by_layer           {layer: {reason: worlds}}
@@ -20,6 +20,7 @@ outside the exploratory limits. Each world's models folder is kept in build/resu
 import os
 import shutil
 from collections import Counter, defaultdict
+from pathlib import Path
 
 import numpy as np
 
@@ -37,7 +38,7 @@ DEVICE_WORLDS = 3
 def world_outcome(job):
     """One world of the eval, job = (robot description path, seed, with distractors, on devices)."""
     robot_file, seed, distractors, devices = job
-    folder = RESULTS / "chain" / (f"devices-{seed}" if devices else f"world-{seed}")
+    folder = RESULTS / "chain" / Path(robot_file).stem / (f"devices-{seed}" if devices else f"world-{seed}")
     if devices:
         shutil.rmtree(folder, ignore_errors=True)
         run = run_chain_on_devices(robot_file, seed, distractors, folder, score=score_chain)

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "behaviour_settings.hpp"
+#include "two_joint_robot.hpp"
 
 namespace {
 
@@ -11,58 +12,17 @@ using amb::host::BehaviourSettings;
 using amb::host::RobotConfig;
 
 RobotConfig robot_with(const std::string &behaviours) {
-    const std::string text = R"(schema = 1
-[robot]
-name = "two"
-model = "two.xml"
-hand_body = "hand"
-camera_body = "kinect"
-wrist_joint = "wrist"
-[camera]
-width = 640
-height = 480
-fx = 525.0
-fy = 525.0
-cx = 319.5
-cy = 239.5
-rate_hz = 30.0
-depth_min_m = 0.4
-depth_max_m = 4.0
-projector_baseline_m = 0.075
-[[joint]]
-name = "shoulder"
-group = "arm"
-lower_rad = -1.0
-upper_rad = 1.0
-max_speed_rad_s = 0.5
-max_accel_rad_s2 = 2.0
-homing_uncertainty_rad = 0.1
-encoder_counts_per_rev = 2000
-gear_ratio = 100.0
-can_node_id = 1
-[[joint]]
-name = "wrist"
-group = "arm"
-lower_rad = -1.7
-upper_rad = 1.7
-max_speed_rad_s = 1.0
-max_accel_rad_s2 = 6.0
-homing_uncertainty_rad = 0.1
-encoder_counts_per_rev = 2000
-gear_ratio = 100.0
-can_node_id = 2
-)" + behaviours;
     RobotConfig config;
-    const amb::host::Status s = amb::host::parse_robot_config(text, "two.toml", config);
+    const amb::host::Status s = amb::host::parse_robot_config(two_joint_robot + behaviours, "two.toml", config);
     EXPECT_TRUE(s) << s.message();
     return config;
 }
 
 const std::string minimal = R"(
 [behaviours.find_hand]
-wave_joint = "wrist"
+wave_joint = "elbow"
 [behaviours.centre]
-joints = ["shoulder"]
+joints = ["pan"]
 )";
 
 std::string error_of(const std::string &behaviours, const std::string &overrides = "") {
@@ -74,11 +34,11 @@ std::string error_of(const std::string &behaviours, const std::string &overrides
 TEST(BehaviourSettings, KeysLeftOutHaveTheThesisDefaults) {
     BehaviourSettings settings;
     ASSERT_TRUE(amb::host::read_behaviour_settings(robot_with(minimal), "", settings));
-    EXPECT_EQ(settings.find_hand.wave_joint, "wrist");
+    EXPECT_EQ(settings.find_hand.wave_joint, "elbow");
     EXPECT_DOUBLE_EQ(settings.find_hand.lambda_hand, 0.52);       // Sec. 4.2.1
     EXPECT_DOUBLE_EQ(settings.hand_model.phi_model_deg, 5.0);     // Sec. 4.2.3.2
     EXPECT_DOUBLE_EQ(settings.hand_model.d_max_m, 0.01);          // Sec. 4.2.3.2
-    EXPECT_EQ(settings.centre.joints, std::vector<std::string>{"shoulder"});
+    EXPECT_EQ(settings.centre.joints, std::vector<std::string>{"pan"});
 }
 
 TEST(BehaviourSettings, OverridesReplaceTheFilesValuesKeyByKey) {
@@ -88,7 +48,7 @@ TEST(BehaviourSettings, OverridesReplaceTheFilesValuesKeyByKey) {
                                                    "[hand_model]\nturn_rad = 1.2\n", settings));
     EXPECT_DOUBLE_EQ(settings.hand_model.turn_rad, 1.2);
     EXPECT_DOUBLE_EQ(settings.hand_model.d_max_m, 0.02);
-    EXPECT_EQ(settings.find_hand.wave_joint, "wrist");
+    EXPECT_EQ(settings.find_hand.wave_joint, "elbow");
 }
 
 TEST(BehaviourSettings, SettingsTextHoldsEveryKeyAndChangesWithAValue) {
@@ -112,9 +72,9 @@ TEST(BehaviourSettings, EveryBadKeyIsOneMessageNamingTheFileAndTheKey) {
               0u);
     EXPECT_EQ(error_of(minimal + "[behaviours.boxes]\nx = 1\n"),
               "two.toml: behaviours.boxes: not a layer's table (find_hand, centre, hand_model, kinematics)");
-    EXPECT_EQ(error_of("[behaviours.find_hand]\nwave_joint = \"tail\"\n[behaviours.centre]\njoints = [\"shoulder\"]\n"),
+    EXPECT_EQ(error_of("[behaviours.find_hand]\nwave_joint = \"tail\"\n[behaviours.centre]\njoints = [\"pan\"]\n"),
               "two.toml: behaviours.find_hand.wave_joint: 'tail' is not a joint of the file");
-    EXPECT_EQ(error_of("[behaviours.find_hand]\nwave_joint = \"wrist\"\n[behaviours.centre]\njoints = []\n"),
+    EXPECT_EQ(error_of("[behaviours.find_hand]\nwave_joint = \"elbow\"\n[behaviours.centre]\njoints = []\n"),
               "two.toml: behaviours.centre.joints: must be a non-empty array of joint names");
     EXPECT_EQ(error_of(minimal, "[centre]\nmax_iterations = 2.5\n"),
               "two.toml: behaviours.centre.max_iterations: must be an integer, got a float");
