@@ -27,8 +27,15 @@ public:
         nlohmann::json path = nlohmann::json::array();
         for (const HandLocation &l : result.locations)
             path.push_back(l.outcome == HandLocationOutcome::found ? nlohmann::json{l.x, l.y} : nlohmann::json(nullptr));
+        // Each step of Algorithm 1: which joints' image Jacobian columns were measured (the hand's template
+        // found again after the joint's exploratory move), the step of Eq. 4.7, and whether a limit cut it.
+        nlohmann::json steps = nlohmann::json::array();
+        for (const CentringIteration &pass : result.iterations) {
+            std::vector<bool> measured(pass.jacobian.measured.begin(), pass.jacobian.measured.end());
+            steps.push_back({{"measured", measured}, {"step_rad", pass.step.step_rad}, {"limited", pass.step.limited}});
+        }
         record.figures = {{"centred", result.centred}, {"iterations", result.iterations.size()}, {"path_px", path},
-                          {"located", hand_location_figures(last)}};
+                          {"steps", steps}, {"located", hand_location_figures(last)}};
         if (last.outcome != HandLocationOutcome::found) return Status::error(Status::Code::not_found, result.reason);
         record.figures["error_px"] = std::hypot(last.x - k.cx, last.y - k.cy);
         std::vector<double> readings;
