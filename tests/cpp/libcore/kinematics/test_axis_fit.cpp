@@ -210,6 +210,33 @@ TEST(AxisFit, TheReadingsAnglesKeepATrackersShortTurnsFromMovingTheAxis) {
     EXPECT_NEAR((vec(by_readings.joint.point) - hand).dot(vec(by_readings.joint.direction)), 0.0, 1e-9);
 }
 
+TEST(AxisFit, AJointTurningLessThanItsReadingsSayIsMeasuredShortWithTheReadingsAnglesToo) {
+    // A joint whose turn is 10% short of its readings (a slipping gear), on a 0.7 m lever. The fit by the
+    // readings' angles can explain the hand's positions by an axis nearer the hand (the same arc on a
+    // shorter lever), so only the tracked rotations tell the turn was short: the gain reported is theirs,
+    // and IdentifyKinematics refuses the sweep.
+    Sweep s;
+    s.point = Vec3(0.0, 0.7, 1.0);
+    s.direction = Vec3(1.0, 0.0, 0.2).normalized();
+    s.hand_start = make_pose(Mat3::Identity(), Vec3(0.0, 0.0, 0.9));
+    s.poses = 201;
+    s.rotation_noise = 0.02 * M_PI / 180.0;
+    s.position_noise = 0.3e-3;
+    std::mt19937 rng(9);
+    amb_axis_fit_config config = fit_config(400);
+    config.angles_from_readings = 1;
+    AxisFitInMemory fit(config);
+    ASSERT_EQ(fit.status, AMB_OK);
+    for (int k = 0; k < s.poses; ++k) {
+        const double reading = s.range * (static_cast<double>(k) / (s.poses - 1) - 0.5);
+        const Mat4 tracked = noisy(motion(s, 0.9 * reading) * s.hand_start, s, rng);
+        ASSERT_EQ(amb_axis_fit_add(fit.handle, row_major(tracked).data(), reading), AMB_OK);
+    }
+    amb_axis_estimate e{};
+    ASSERT_EQ(amb_axis_fit_solve(fit.handle, s.hand_start.topRightCorner<3, 1>().eval().data(), &e), AMB_OK);
+    EXPECT_NEAR(e.motion_per_reading, 0.9, 2e-3);
+}
+
 TEST(AxisFit, RecognisesAPrismaticJointAndItsDirection) {
     AxisFitInMemory fit(fit_config(400));
     std::mt19937 rng(5);
