@@ -12,6 +12,7 @@ libcore_sources = files(
   'src/cloud/depth_cloud.cpp',
   'src/cloud/depth_smoothing.cpp',
   'src/cloud/cloud_box.cpp',
+  'src/cloud/cloud_selection.cpp',
   'src/cloud/erosion.cpp',
   'src/cloud/normals.cpp',
   'src/cloud/rigid_transform.cpp',

@@ -18,6 +18,7 @@ if gtest_dep.found()
     'cpp/libcore/cloud/synthetic_depth.cpp',
     'cpp/libcore/cloud/test_cloud_filtering.cpp',
     'cpp/libcore/cloud/test_cloud_normals.cpp',
+    'cpp/libcore/cloud/test_cloud_selection.cpp',
     'cpp/libcore/cloud/test_depth_smoothing.cpp',
     'cpp/libcore/icp/test_icp_steps.cpp',
     'cpp/libcore/icp/test_projective_icp.cpp',

@@ -52,7 +52,7 @@ Status turn_tracking(Robot &robot, Camera &camera, HandTracker &tracker, const s
 }  // namespace
 
 Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, const amb_pixel_rect &hand_rect,
-                        const BuildHandModelConfig &config, BuildHandModelReport &report) {
+                        const HandBlocks *blocks, const BuildHandModelConfig &config, BuildHandModelReport &report) {
     report = BuildHandModelReport{};
     const std::size_t joints = robot.joint_count();
     if (config.wrist_joint >= joints)
@@ -70,7 +70,8 @@ Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, cons
     if (Status s = robot.read_positions(start.data(), &time_s); !s) return s;
     Frame frame;
     if (Status s = camera.grab(frame, config.frame_timeout_s); !s) return s;
-    if (Status s = tracker.start(frame, hand_rect); !s) return s;
+    if (Status s = tracker.start(frame, hand_rect, blocks); !s) return s;
+    if (Status s = tracker.add_static_reference(frame); !s) return s;
     const double first_time = frame.time_s;
     report.frames = 1;
     const TurnSpeed how{config.speed_rad_s, config.max_speeds_rad_s, config.arrived_rad, config.frame_timeout_s,
@@ -95,6 +96,11 @@ Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, cons
                                      report.lost_frames, frame, vote_and_merge);
             !s)
             return s;
+        // Each end of the turn is a view the later merges' points are tested against (the way back passes
+        // the first view again, where nothing that stays could be told from the hand).
+        if (target_angle != wrist) {
+            if (Status s = tracker.add_static_reference(frame); !s) return s;
+        }
     }
     if (remove_left_behind) {
         if (Status s = tracker.remove_left_behind(report.left_behind); !s) return s;

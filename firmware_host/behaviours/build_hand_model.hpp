@@ -1,13 +1,15 @@
 // build_hand_model.hpp: BuildHandModel and TrackHand (Sec. 4.2.3, 4.2.3.3) over a Robot and a Camera.
 //
-// BuildHandModel starts from the centred pose with the hand's 2D box: it makes the first frame the model,
+// BuildHandModel starts from the centred pose with the hand's 2D box: it makes the first frame the model
+// (beyond the thesis, only its part in the blocks that moved with the wave),
 // then turns the wrist slowly to +turn, to -turn and back (2 x turn of the wrist seen, a frame about every
 // degree at the default speed), each way stopping limit_margin_rad short of the wrist's limits, tracking
 // every frame and merging every phi_model. Beyond the thesis, every
 // tracked frame also counts, per surfel, whether it stayed where it was seen when made or followed the hand
 // (HandTracker::observe_left_behind), and at the end the surfels shown staying go: what the hand's box held
 // that the wrist does not turn (a wrist housing, the background). Only the wrist moves; the robot refuses
-// any target outside its limits.
+// any target outside its limits. With the tracker's static test on, the first view and each end of the turn
+// are its reference views: a merge adds no point they show staying where it is (HandTracker).
 //
 // remove_what_stays_behind then turns each joint between the wrist joint and the hand (BERT's wrist flexion
 // and deviation) up and down and back, within its limits less a margin, tracking the hand: what the wrist
@@ -52,8 +54,9 @@ struct BuildHandModelReport {
     double seconds = 0;  // on the camera's clock, first frame to last
 };
 
+// blocks (may be null): the hand's blocks by its wave, which the first model is made of (HandTracker::start).
 Status build_hand_model(Robot &robot, Camera &camera, HandTracker &tracker, const amb_pixel_rect &hand_rect,
-                        const BuildHandModelConfig &config, BuildHandModelReport &report);
+                        const HandBlocks *blocks, const BuildHandModelConfig &config, BuildHandModelReport &report);
 
 struct DistalJoint {
     std::size_t joint = 0;  // the robot's joint index

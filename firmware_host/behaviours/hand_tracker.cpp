@@ -68,6 +68,14 @@ Status HandTracker::make(const HandTrackerConfig &config, std::unique_ptr<HandTr
         !s)
         return s;
     if (!(config.phi_model_rad > 0)) return Status::error(Status::Code::invalid_argument, "phi_model_rad must be > 0");
+    if (!(config.static_tolerance_m >= 0) || !(config.static_baseline_rad >= 0) || config.static_references < 0)
+        return Status::error(Status::Code::invalid_argument,
+                             "static_tolerance_m, static_baseline_rad and static_references must be >= 0");
+    if (config.static_tolerance_m > 0) {
+        const std::size_t pixels = static_cast<std::size_t>(config.cloud.camera.width) * config.cloud.camera.height;
+        tracker->references_.resize(static_cast<std::size_t>(config.static_references));
+        for (StaticReference &reference : tracker->references_) reference.depth_mm.resize(pixels);
+    }
     out = std::move(tracker);
     return Status::ok();
 }
@@ -80,7 +88,7 @@ Status HandTracker::cloud_of(const Frame &frame, const amb_cloud_box *box) {
     return status == AMB_OK ? Status::ok() : libcore_failure("depth cloud", status, amb_cloud_last_error(cloud_.handle));
 }
 
-Status HandTracker::start(const Frame &frame, const amb_pixel_rect &hand_rect) {
+Status HandTracker::start(const Frame &frame, const amb_pixel_rect &hand_rect, const HandBlocks *blocks) {
     if (!frame.depth_mm) return Status::error(Status::Code::invalid_argument, "the frame has no depth image");
     const amb_intrinsics &k = config_.cloud.camera;
     const int pad = config_.rect_padding_px;
@@ -96,6 +104,12 @@ Status HandTracker::start(const Frame &frame, const amb_pixel_rect &hand_rect) {
     T_model_box_ = amb::transform_from_row_major(box_.T_cam_box);  // the model frame is this frame's camera frame
     T_cam_model_ = at_last_merge_ = Eigen::Matrix4d::Identity();
     if (Status s = cloud_of(frame, &box_); !s) return s;
+    if (blocks && blocks->mask) {
+        status = amb_cloud_keep_blocks(cloud_.handle, blocks->mask, blocks->blocks_x, blocks->blocks_y);
+        if (status != AMB_OK) return libcore_failure("the hand's blocks", status, amb_cloud_last_error(cloud_.handle));
+        if (amb_cloud_size(cloud_.handle) == 0)
+            return Status::error(Status::Code::not_found, "the hand's blocks hold no depth reading in its box");
+    }
     T_model_hand_ = Eigen::Matrix4d::Identity();
     T_model_hand_.block<3, 1>(0, 3) = centroid(cloud_.handle);
     double identity[16];
@@ -103,7 +117,46 @@ Status HandTracker::start(const Frame &frame, const amb_pixel_rect &hand_rect) {
     status = amb_surfel_model_start(model_.handle, cloud_.handle, identity, nullptr);
     if (status != AMB_OK) return libcore_failure("surfel model", status, amb_surfel_model_last_error(model_.handle));
     merges_ = 0;
+    reference_count_ = 0;
     started_ = true;
+    return Status::ok();
+}
+
+Status HandTracker::add_static_reference(const Frame &frame) {
+    if (!started_) return Status::error(Status::Code::invalid_argument, "add_static_reference before start");
+    if (!(config_.static_tolerance_m > 0)) return Status::ok();
+    if (!frame.depth_mm) return Status::error(Status::Code::invalid_argument, "the frame has no depth image");
+    if (reference_count_ == static_cast<int>(references_.size()))
+        return Status::error(Status::Code::fault,
+                             "the hand tracker keeps " + std::to_string(references_.size()) + " reference views");
+    const amb_intrinsics &k = config_.cloud.camera;
+    if (frame.width != k.width || frame.height != k.height)
+        return Status::error(Status::Code::invalid_argument, "the frame is not the camera's size");
+    StaticReference &reference = references_[static_cast<std::size_t>(reference_count_++)];
+    std::copy(frame.depth_mm, frame.depth_mm + reference.depth_mm.size(), reference.depth_mm.begin());
+    reference.T_cam_model = T_cam_model_;
+    return Status::ok();
+}
+
+bool HandTracker::turned_from_a_reference() const {
+    for (int i = 0; i < reference_count_; ++i) {
+        const Eigen::Matrix4d turn = amb::rigid_inverse(references_[static_cast<std::size_t>(i)].T_cam_model) * T_cam_model_;
+        if (amb::rotation_angle(turn) >= config_.static_baseline_rad) return true;
+    }
+    return false;
+}
+
+Status HandTracker::drop_static_points() {
+    const amb_intrinsics &k = config_.cloud.camera;
+    const Eigen::Matrix4d now_inverse = amb::rigid_inverse(T_cam_model_);
+    for (int i = 0; i < reference_count_; ++i) {
+        const StaticReference &reference = references_[static_cast<std::size_t>(i)];
+        const amb_depth_image depth{reference.depth_mm.data(), k.width, k.height, k.width};
+        double T_ref_now[16];
+        amb::transform_to_row_major(reference.T_cam_model * now_inverse, T_ref_now);
+        const int status = amb_cloud_drop_static(cloud_.handle, &depth, T_ref_now, config_.static_tolerance_m, nullptr);
+        if (status != AMB_OK) return libcore_failure("depth cloud", status, amb_cloud_last_error(cloud_.handle));
+    }
     return Status::ok();
 }
 
@@ -180,6 +233,7 @@ Status HandTracker::merge_if_turned(bool &merged) {
     // Sec. 4.2.3.2: a merge every phi_model of rotation since the last.
     const Eigen::Matrix4d turn = amb::rigid_inverse(at_last_merge_) * T_cam_model_;
     if (amb::rotation_angle(turn) < config_.phi_model_rad) return Status::ok();
+    if (reference_count_ > 0 && !turned_from_a_reference()) return Status::ok();
     if (Status s = merge(); !s) return s;
     merged = true;
     return Status::ok();
@@ -187,6 +241,7 @@ Status HandTracker::merge_if_turned(bool &merged) {
 
 Status HandTracker::merge() {
     if (!started_) return Status::error(Status::Code::invalid_argument, "merge before start");
+    if (Status s = drop_static_points(); !s) return s;
     double pose[16];
     amb::transform_to_row_major(T_cam_model_, pose);
     const int status = amb_surfel_model_merge(model_.handle, cloud_.handle, pose, nullptr);

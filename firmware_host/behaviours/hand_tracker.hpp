@@ -2,8 +2,10 @@
 // (box filter, erosion, normals), projective ICP and surfel model, with their memory.
 //
 // start() places the 3D box from the 2D hand box (its near face at a low quantile of the depths inside
-// the box, less a margin) and makes the first frame's cloud the model; the model's frame is the camera
-// frame of that first frame. track() filters each frame with the box moved by the tracked pose and aligns
+// the box, less a margin) and makes the first frame's cloud the model, or, beyond the thesis, the part of it
+// in the blocks that moved with the hand's wave (HandBlocks: what else the box holds, a wrist housing
+// behind the hand, would hold the tracked model still); the model's frame is the camera frame of that
+// first frame. track() filters each frame with the box moved by the tracked pose and aligns
 // the model with it; merge_if_turned() merges the aligned cloud once the model has turned by phi_model
 // since the last merge (Sec. 4.2.3.2). After make(), nothing allocates.
 // The hand frame the behaviours see (HandObservation::T_cam_hand) is fixed in the model: at the centroid
@@ -13,7 +15,9 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "amb/amb.h"
 #include "amb/host/camera.hpp"
@@ -31,6 +35,19 @@ struct HandTrackerConfig {
     int rect_padding_px = 10;     // the 2D hand box grows by this much before the 3D box is made
     double near_quantile = 0.02;  // the hand's nearest depth: this quantile of the readings in its box ...
     double near_margin_m = 0.01;  // ... less this margin
+    // Beyond the thesis (0: off): a merge adds no point that a reference view (add_static_reference) shows
+    // staying where it is while the hand turned (amb_cloud_drop_static, within this tolerance) ...
+    double static_tolerance_m = 0.0;
+    // ... and waits until the hand has turned this far from one of the views, so that the test can tell.
+    double static_baseline_rad = 15.0 * 3.14159265358979323846 / 180.0;
+    int static_references = 3;    // views kept, one depth image each
+};
+
+// The hand's blocks in the image: blocks_x x blocks_y square blocks over the whole image, row by row,
+// non-zero where the hand's wave moved them (HandLocation::block_mask).
+struct HandBlocks {
+    const std::uint8_t *mask = nullptr;
+    int blocks_x = 0, blocks_y = 0;
 };
 
 // What a saved model needs besides its surfels for tracking to carry on (the models folder's
@@ -49,7 +66,11 @@ class HandTracker {
 public:
     static Status make(const HandTrackerConfig &config, std::unique_ptr<HandTracker> &out);
 
-    Status start(const Frame &frame, const amb_pixel_rect &hand_rect);
+    // blocks (may be null): the first model holds only the points in the hand's blocks.
+    Status start(const Frame &frame, const amb_pixel_rect &hand_rect, const HandBlocks *blocks = nullptr);
+    // A view the merges test new points against (static_tolerance_m > 0): the frame's depth and the
+    // model's pose in it (the frame just tracked). Beyond static_references views: a capacity error.
+    Status add_static_reference(const Frame &frame);
     // A model built before (its surfels, and pose() as it was then) instead of start().
     Status restore(const SurfelModelData &surfels, const HandTrackerPose &pose);
     HandTrackerPose pose() const;
@@ -83,6 +104,8 @@ public:
 private:
     explicit HandTracker(const HandTrackerConfig &config) : config_(config) {}
     Status cloud_of(const Frame &frame, const amb_cloud_box *box);
+    Status drop_static_points();
+    bool turned_from_a_reference() const;
 
     HandTrackerConfig config_;
     LibcoreComponent<amb_cloud> cloud_;
@@ -94,6 +117,12 @@ private:
     Eigen::Matrix4d T_model_hand_ = Eigen::Matrix4d::Identity();
     Eigen::Matrix4d at_last_merge_ = Eigen::Matrix4d::Identity();
     amb_icp_result last_alignment_{};
+    struct StaticReference {
+        std::vector<std::uint16_t> depth_mm;  // one image, allocated by make()
+        Eigen::Matrix4d T_cam_model = Eigen::Matrix4d::Identity();
+    };
+    std::vector<StaticReference> references_;
+    int reference_count_ = 0;
     int merges_ = 0;
     bool started_ = false;
 };

@@ -66,6 +66,9 @@ struct HandModelSettings {
     double speed_rad_s = 0.52;             // about a degree per frame at 30 Hz
     double limit_margin_rad = 0.05;
     double left_behind_tolerance_m = 0.003;  // what the wrist does not turn leaves the model; 0: kept (the thesis)
+    bool start_from_wave_blocks = true;    // the first model holds only the wave's blocks; false: the whole box (the thesis)
+    double static_tolerance_m = 0.003;     // a merge adds no point a reference view shows staying; 0: off (the thesis)
+    double static_baseline_deg = 15.0;     // ... and waits for this much turn from one of the views
     double max_lost_fraction = 0.1;        // the layer fails when the tracker loses more of the turns' frames
     // The joints after the wrist joint in its group, turned each way to remove what stays behind them.
     double distal_turn_rad = 0.35;

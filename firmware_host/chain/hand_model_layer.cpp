@@ -28,9 +28,14 @@ public:
             return st;
         const amb_pixel_box &box = c.products.hand->box;
         const amb_pixel_rect rect{box.x, box.y, box.x + box.width - 1, box.y + box.height - 1};
+        const HandLocation &hand = *c.products.hand;
+        HandBlocks blocks;
+        if (s.start_from_wave_blocks && !hand.episodes.empty() && !hand.block_mask.empty())
+            blocks = {hand.block_mask.data(), hand.episodes.back().blocks_x, hand.episodes.back().blocks_y};
         c.set_step("turning " + c.robot_config.joints[c.robot_config.wrist_joint].name);
         BuildHandModelReport built;
-        if (Status st = build_hand_model(c.robot, c.camera, *tracker, rect, build_hand_model_config(c.robot_config, s), built);
+        if (Status st = build_hand_model(c.robot, c.camera, *tracker, rect, blocks.mask ? &blocks : nullptr,
+                                         build_hand_model_config(c.robot_config, s), built);
             !st)
             return st;
         record.figures = {{"frames", built.frames},       {"merges", built.merges},

@@ -87,6 +87,8 @@ HandTrackerConfig hand_tracker_config(const RobotConfig &robot, const amb_intrin
     c.rect_padding_px = s.rect_padding_px;
     c.near_quantile = s.near_quantile;
     c.near_margin_m = s.near_margin_m;
+    c.static_tolerance_m = s.static_tolerance_m;
+    c.static_baseline_rad = s.static_baseline_deg * M_PI / 180.0;
     return c;
 }
 

@@ -13,8 +13,9 @@ def behaviour_settings(description, overrides=""):
 
 # The thesis's own hand model (Sec. 4.2.3), every addition beyond it off, as overrides of the robot
 # description's [behaviours.hand_model]: no normal smoothing, no sub-pixel matching, the frame's normals in
-# the point-to-plane metric, no coarse phase, one ICP gate throughout, no removal of unconfirmed surfels nor
-# of what stays behind the turning hand, no distal turns.
+# the point-to-plane metric, no coarse phase, one ICP gate throughout, the first model the whole box (not the
+# wave's blocks), no removal of unconfirmed surfels nor of what stays behind the turning hand (neither from
+# the model nor from the merges), no distal turns.
 THESIS_HAND_MODEL = """[hand_model]
 normal_smoothing_px = 0
 subpixel_matching = false
@@ -24,6 +25,8 @@ fine_max_distance_m = 0.0
 confirm_count = 0
 confirm_merges = 0
 left_behind_tolerance_m = 0.0
+start_from_wave_blocks = false
+static_tolerance_m = 0.0
 distal_rounds = 0
 """
 

@@ -112,6 +112,21 @@ const int32_t *amb_cloud_point_at_pixel(const amb_cloud *cloud);
 /* The points and normals as one view (for ICP and surfel fusion). */
 amb_oriented_points amb_cloud_oriented_points(const amb_cloud *cloud);
 
+/* ---- selecting points: by the image's blocks, and what a reference frame shows static ------------ */
+
+/* Keeps the points whose pixel lies in a set block of block_mask (blocks_x x blocks_y blocks over the
+ * image, row by row, non-zero: set), e.g. the blocks that moved with the hand's wave; the rest go, the
+ * order kept. AMB_E_INVALID_ARGUMENT for a mask whose blocks do not tile the image. */
+int amb_cloud_keep_blocks(amb_cloud *cloud, const uint8_t *block_mask, int32_t blocks_x, int32_t blocks_y);
+/* Drops the points that an earlier frame of the same camera (reference) shows staying where they are while
+ * the hand moved: T_ref_now (row-major) takes a point of this cloud to where it was in the reference had it
+ * moved with the hand. A point goes when the reference has a surface within tolerance_m of the point's
+ * depth at its own pixel and one more than 2 tolerance_m away from where T_ref_now puts it (the rule of
+ * amb_surfel_model_observe_left_behind); a point that either reading cannot tell stays. dropped (may be
+ * NULL): how many went. */
+int amb_cloud_drop_static(amb_cloud *cloud, const amb_depth_image *reference, const double T_ref_now[16],
+                          double tolerance_m, int32_t *dropped);
+
 #ifdef __cplusplus
 }
 #endif

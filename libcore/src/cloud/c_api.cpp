@@ -41,6 +41,20 @@ int amb_cloud_depth_quantile(amb_cloud *cloud, const amb_depth_image *depth, con
     return cloud->depth_quantile(*depth, *rect, fraction, *depth_m);
 }
 
+int amb_cloud_keep_blocks(amb_cloud *cloud, const uint8_t *block_mask, int32_t blocks_x, int32_t blocks_y) {
+    if (!cloud || !block_mask) return AMB_E_INVALID_ARGUMENT;
+    return cloud->keep_blocks(block_mask, blocks_x, blocks_y);
+}
+
+int amb_cloud_drop_static(amb_cloud *cloud, const amb_depth_image *reference, const double T_ref_now[16],
+                          double tolerance_m, int32_t *dropped) {
+    if (!cloud || !reference || !T_ref_now) return AMB_E_INVALID_ARGUMENT;
+    int32_t count = 0;
+    const int status = cloud->drop_static(*reference, T_ref_now, tolerance_m, count);
+    if (dropped) *dropped = count;
+    return status;
+}
+
 int32_t amb_cloud_size(const amb_cloud *cloud) { return cloud ? cloud->size() : 0; }
 const float *amb_cloud_points(const amb_cloud *cloud) { return cloud ? cloud->points() : nullptr; }
 const float *amb_cloud_normals(const amb_cloud *cloud) { return cloud ? cloud->normals() : nullptr; }

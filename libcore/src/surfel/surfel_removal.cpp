@@ -2,6 +2,7 @@
 // frame stayed behind while the hand moved.
 #include <cmath>
 
+#include "amb/cloud/depth_reading.hpp"
 #include "amb/surfel/surfel_model.hpp"
 
 namespace amb {
@@ -47,11 +48,8 @@ namespace {
 // How far behind a surfel at p with normal n (camera frame) the depth image's surface is, in metres; NaN when
 // the surfel faces away, projects outside the image or its pixel has no reading.
 float depth_behind(const amb_depth_image &depth, const amb_intrinsics &k, const Eigen::Vector3f &p, const Eigen::Vector3f &n) {
-    if (!(p.z() > 0.0f) || n.dot(p) >= 0.0f) return NAN;
-    const long u = std::lround(k.fx * p.x() / p.z() + k.cx), v = std::lround(k.fy * p.y() / p.z() + k.cy);
-    if (u < 0 || v < 0 || u >= k.width || v >= k.height) return NAN;
-    const std::uint16_t reading = depth.depth_mm[v * depth.stride + u];
-    return reading == 0 ? NAN : 1e-3f * static_cast<float>(reading) - p.z();
+    if (n.dot(p) >= 0.0f) return NAN;
+    return depth_reading_at(depth, k, p) - p.z();
 }
 
 }  // namespace
@@ -98,11 +96,9 @@ std::int32_t SurfelModel::remove_left_behind() {
     // A surfel goes on repeated evidence that outweighs the frames showing it followed the hand: a single
     // noisy frame, or a hand surfel that the moving hand happened to cover again, is not enough.
     constexpr std::int32_t kMinStayedVotes = 2, kStayedOverFollowed = 2;
-    const std::int32_t removed = remove_where([&](std::int32_t i) {
+    return remove_where([&](std::int32_t i) {
         return stayed_votes_[i] >= kMinStayedVotes && stayed_votes_[i] > kStayedOverFollowed * followed_votes_[i];
     });
-    for (std::int32_t i = 0; i < count_; ++i) stayed_votes_[i] = followed_votes_[i] = 0;
-    return removed;
 }
 
 }  // namespace amb

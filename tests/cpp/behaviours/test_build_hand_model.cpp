@@ -140,7 +140,7 @@ TEST(BuildHandModel, TurnsTheWristBothWaysAndBuildsAnAccurateModel) {
     FakeCamera camera(world);
     auto t = tracker();
     amb::host::BuildHandModelReport report;
-    ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), turn_config(), report));
+    ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, turn_config(), report));
     EXPECT_EQ(report.lost_frames, 0);
     EXPECT_GE(report.frames, 60);
     // 180 degrees turned; frames 3 degrees apart put a merge at the first frame past each 5: every 6.
@@ -182,7 +182,7 @@ TEST(BuildHandModel, RemovesWhatTheWristDoesNotTurn) {
         amb::host::BuildHandModelConfig config = turn_config();
         config.left_behind_tolerance_m = tolerance_m;
         amb::host::BuildHandModelReport report;
-        EXPECT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), config, report));
+        EXPECT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, config, report));
         EXPECT_EQ(report.lost_frames, 0);
         removed = report.left_behind;
         const amb::test::Scene hand = amb::test::hand_like_object();
@@ -204,9 +204,81 @@ TEST(BuildHandModel, RemovesWhatTheWristDoesNotTurn) {
     amb::host::BuildHandModelConfig config = turn_config();
     config.left_behind_tolerance_m = -1.0;
     amb::host::BuildHandModelReport report;
-    const Status s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), config, report);
+    const Status s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, config, report);
     EXPECT_EQ(s.code(), Status::Code::invalid_argument);
     EXPECT_NE(s.message().find("left_behind_tolerance_m"), std::string::npos);
+}
+
+// The blocks (8 x 8 pixels) that hold some of the hand at the start and none of the housing: what a wave
+// of the hand marks.
+std::vector<std::uint8_t> hand_blocks() {
+    const amb::test::Rendering hand = amb::test::hand_like_object().render(amb::test::kinect_camera(), T_cam_hand(0));
+    const amb::test::Rendering still = housing_scene().render(amb::test::kinect_camera(), T_cam_hand(0));
+    std::vector<std::uint8_t> blocks(80 * 60, 0), housing(80 * 60, 0);
+    for (int i = 0; i < 640 * 480; ++i) {
+        const int block = (i / 640 / 8) * 80 + (i % 640) / 8;
+        blocks[block] |= hand.primitive[i] >= 0;
+        housing[block] |= still.primitive[i] >= 0;
+    }
+    for (int b = 0; b < 80 * 60; ++b) blocks[b] &= !housing[b];
+    return blocks;
+}
+
+TEST(BuildHandModel, StartsFromTheWavesBlocksAndMergesNothingTheReferenceViewsShowStill) {
+    // Surfels off the hand with the votes' removal off, so that only the start and the merges decide.
+    auto off_hand_surfels = [](bool blocks_and_static_test, amb::host::BuildHandModelReport &report) {
+        FakeWorld world;
+        world.housing = true;
+        FakeRobot robot(world);
+        FakeCamera camera(world);
+        amb::host::HandTrackerConfig options = amb::host::hand_tracker_defaults(amb::test::kinect_camera(), 0.4, 4.0);
+        options.static_tolerance_m = blocks_and_static_test ? 0.003 : 0.0;
+        std::unique_ptr<amb::host::HandTracker> t;
+        EXPECT_TRUE(amb::host::HandTracker::make(options, t));
+        const std::vector<std::uint8_t> mask = hand_blocks();
+        const amb::host::HandBlocks blocks{mask.data(), 80, 60};
+        amb::host::BuildHandModelConfig config = turn_config();
+        config.left_behind_tolerance_m = 0.0;
+        EXPECT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), blocks_and_static_test ? &blocks : nullptr,
+                                                config, report));
+        EXPECT_EQ(report.lost_frames, 0);
+        const amb::test::Scene hand = amb::test::hand_like_object();
+        return count_surfels_in_hand_frame(*t, [&](const Eigen::Vector3d &p) { return hand.distance_to_surface(p) > 0.005; });
+    };
+    amb::host::BuildHandModelReport whole_box, selected;
+    const int thesis = off_hand_surfels(false, whole_box), kept = off_hand_surfels(true, selected);
+    RecordProperty("off_hand_surfels_whole_box", std::to_string(thesis));
+    RecordProperty("off_hand_surfels_selected", std::to_string(kept));
+    EXPECT_GT(thesis, 1000) << "the housing is in the hand's box";
+    // What stays is what the camera's noise (1.4 mm here) hides from a 3 mm test, and what lies too near the
+    // axis for the turn since a reference view to move it: measured 0.46 of the whole box's.
+    EXPECT_LT(kept, 0.6 * thesis) << kept << " of " << thesis << " surfels off the hand left";
+    // The merges wait for 15 degrees of turn from a reference view, and the model still grows as the turn
+    // shows more of the hand.
+    EXPECT_LE(selected.merges, whole_box.merges);
+    EXPECT_GE(selected.merges, whole_box.merges / 2);
+}
+
+TEST(HandTracker, KeepsAFixedNumberOfReferenceViews) {
+    FakeWorld world;
+    FakeCamera camera(world);
+    amb::host::HandTrackerConfig options = amb::host::hand_tracker_defaults(amb::test::kinect_camera(), 0.4, 4.0);
+    options.static_tolerance_m = 0.003;
+    options.static_references = 2;
+    std::unique_ptr<amb::host::HandTracker> t;
+    ASSERT_TRUE(amb::host::HandTracker::make(options, t));
+    amb::host::Frame frame;
+    ASSERT_TRUE(camera.grab(frame, 1.0));
+    EXPECT_EQ(t->add_static_reference(frame).code(), Status::Code::invalid_argument) << "before start";
+    ASSERT_TRUE(t->start(frame, hand_rect()));
+    EXPECT_TRUE(t->add_static_reference(frame));
+    EXPECT_TRUE(t->add_static_reference(frame));
+    const Status full = t->add_static_reference(frame);
+    EXPECT_EQ(full.code(), Status::Code::fault);
+    EXPECT_NE(full.message().find("2 reference views"), std::string::npos);
+    std::vector<std::uint8_t> none(80 * 60, 0);
+    const amb::host::HandBlocks empty{none.data(), 80, 60};
+    EXPECT_EQ(t->start(frame, hand_rect(), &empty).code(), Status::Code::not_found);
 }
 
 TEST(RemoveWhatStaysBehind, TurnsTheDistalJointWithinItsLimitsAndRemovesThePartThatStays) {
@@ -220,7 +292,7 @@ TEST(RemoveWhatStaysBehind, TurnsTheDistalJointWithinItsLimitsAndRemovesThePartT
     amb::host::BuildHandModelConfig build = turn_config();
     build.left_behind_tolerance_m = 0.0;
     amb::host::BuildHandModelReport built;
-    ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), build, built));
+    ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, build, built));
     const amb::test::Scene housing = housing_scene(), hand = amb::test::hand_like_object();
     auto on_housing = [&] {
         return count_surfels_in_hand_frame(*t, [&](const Eigen::Vector3d &p) {
@@ -259,7 +331,7 @@ TEST(TrackHand, ReportsThePoseFrameByFrameAndLostWhenTheHandLeaves) {
     FakeCamera camera(world);
     auto t = tracker();
     amb::host::BuildHandModelReport report;
-    ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), turn_config(), report));
+    ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, turn_config(), report));
     const double targets[2] = {0.0, 20 * M_PI / 180}, speeds[2] = {0.5, 0.5};
     ASSERT_TRUE(robot.command_positions(targets, speeds));
     // The hand frame the behaviours see: on the hand (the first view's centroid), the first camera's axes.
@@ -289,12 +361,12 @@ TEST(BuildHandModel, RefusesABadConfigurationAndStopsWhenTheRobotRefuses) {
     amb::host::BuildHandModelReport report;
     amb::host::BuildHandModelConfig config = turn_config();
     config.wrist_joint = 5;
-    Status s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), config, report);
+    Status s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, config, report);
     EXPECT_EQ(s.code(), Status::Code::invalid_argument);
     EXPECT_NE(s.message().find("wrist_joint 5"), std::string::npos);
     config = turn_config();
     config.turn_rad = 2.0;  // beyond the fake robot's 1.75 rad
-    s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), config, report);
+    s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, config, report);
     EXPECT_EQ(s.code(), Status::Code::out_of_limits);
     EXPECT_EQ(world.widest, 0.0) << "nothing moved";
 }

@@ -22,6 +22,9 @@ public:
     // cloud is kept.
     int from_frame(const amb_depth_image &depth, const amb_rgb_image *rgb, const amb_cloud_box *box);
     int depth_quantile(const amb_depth_image &depth, const amb_pixel_rect &rect, double fraction, double &depth_m);
+    // amb_cloud_keep_blocks and amb_cloud_drop_static (cloud_selection.cpp).
+    int keep_blocks(const std::uint8_t *block_mask, std::int32_t blocks_x, std::int32_t blocks_y);
+    int drop_static(const amb_depth_image &reference, const double T_ref_now[16], double tolerance_m, std::int32_t &dropped);
 
     const amb_intrinsics &camera() const { return config_.camera; }
     std::int32_t size() const { return size_; }
@@ -38,6 +41,9 @@ private:
     void mark_readings(const amb_depth_image &depth, const amb_cloud_box *box, const amb_pixel_rect &roi);
     void mark_discontinuities(const amb_depth_image &depth, const amb_pixel_rect &roi);
     void emit_points(const amb_depth_image &depth, const amb_rgb_image *rgb, const amb_pixel_rect &roi);
+    // Keeps the points for which keep(i) holds, in order; returns how many went.
+    template <class Keep>
+    std::int32_t keep_where(Keep keep);
 
     Config config_;
     ErrorText error_;
