@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "hand_location_file.hpp"
 #include "models_folder.hpp"
@@ -18,9 +19,18 @@ namespace {
 using amb::host::LayerRecord;
 using amb::host::ModelsFolder;
 
+// The folders the tests made, removed when they end.
+struct MadeFolders {
+    std::vector<std::string> paths;
+    ~MadeFolders() {
+        for (const std::string &path : paths) std::system(("rm -rf '" + path + "'").c_str());
+    }
+} made_folders;
+
 std::string fresh_folder(const char *name) {
     const std::string path = ::testing::TempDir() + "amb_models_" + name + "_" + std::to_string(::getpid());
     std::system(("rm -rf '" + path + "'").c_str());
+    made_folders.paths.push_back(path);
     return path;
 }
 

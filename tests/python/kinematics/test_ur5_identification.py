@@ -1,9 +1,11 @@
 """The second arm, a UR5 on the table before a fixed Kinect (robots/ur5), identified by the whole chain
 against the simulator's truth: the hand found by its wave and centred, its model built, IdentifyKinematics
-sweeping the six joints at the robot file's settings, and every axis comes out where it is. Two parts of the pipeline carry this arm: the hand model's build removes
-the wrist 2 housing, which the wrist turn does not turn (left there, it tilts the wrist's tracked turn off
-its axis), and the axis fit takes the joints' angles from their readings (with the tracked rotations' angles
-the long levers turn a slightly short tracked turn of the shoulder lift into millimetres off its axis)."""
+sweeping the six joints at the robot file's settings, and every axis comes out where it is. Two parts of the
+pipeline carry this arm: the hand model keeps out the wrist 2 housing behind the hand, which the wrist turn
+does not turn (its first view holds only the wave's blocks, and no merge adds what a reference view shows
+standing still: with the housing in, the tracked turn lagged the wrist by degrees), and the axis fit takes
+the joints' angles from their readings (with the tracked rotations' angles the long levers turn a slightly
+short tracked turn of the shoulder lift into millimetres off its axis)."""
 from pathlib import Path
 
 import numpy as np
@@ -18,11 +20,8 @@ from amb_harness.robot_description import load_robot_description  # noqa: E402
 from amb_harness.runs.chain import run_chain  # noqa: E402
 
 UR5 = Path(__file__).resolve().parents[3] / "robots" / "ur5" / "ur5.toml"
-MAX_AXIS_POSITION_MM = 2.0   # amb eval kinematics' target
-# The target is 0.5 degrees; the wrist 3 joint, which turns the hand about its own long axis, measures
-# 0.49 (amb eval kinematics --robot robots/ur5/ur5.toml), so the test leaves room for another machine's
-# floating point.
-MAX_AXIS_DIRECTION_DEG = 0.6
+MAX_AXIS_POSITION_MM = 2.0    # amb eval chain's targets
+MAX_AXIS_DIRECTION_DEG = 0.5
 
 
 @pytest.fixture(scope="module")
