@@ -96,9 +96,11 @@ std::int32_t SurfelModel::remove_left_behind() {
     // A surfel goes on repeated evidence that outweighs the frames showing it followed the hand: a single
     // noisy frame, or a hand surfel that the moving hand happened to cover again, is not enough.
     constexpr std::int32_t kMinStayedVotes = 2, kStayedOverFollowed = 2;
-    return remove_where([&](std::int32_t i) {
+    const std::int32_t removed = remove_where([&](std::int32_t i) {
         return stayed_votes_[i] >= kMinStayedVotes && stayed_votes_[i] > kStayedOverFollowed * followed_votes_[i];
     });
+    for (std::int32_t i = 0; i < count_; ++i) stayed_votes_[i] = followed_votes_[i] = 0;
+    return removed;
 }
 
 }  // namespace amb
