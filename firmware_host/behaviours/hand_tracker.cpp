@@ -178,6 +178,7 @@ Status HandTracker::restore(const SurfelModelData &surfels, const HandTrackerPos
     T_model_hand_ = amb::transform_from_row_major(pose.T_model_hand.data());
     for (int k = 0; k < 3; ++k) box_.half_size_m[k] = pose.box_half_size_m[k];
     merges_ = 0;
+    reference_count_ = 0;  // the views of an earlier build are not this model's
     started_ = true;
     return Status::ok();
 }

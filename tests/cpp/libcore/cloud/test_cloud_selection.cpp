@@ -15,25 +15,6 @@ namespace {
 using amb::test::kinect_camera;
 using amb::test::pose;
 
-struct Cloud {
-    Cloud() {
-        config.max_points = 640 * 480;
-        config.camera = kinect_camera();
-        config.min_depth_m = 0.4;
-        config.max_depth_m = 4.0;
-        config.max_depth_step_m = 0.02;
-        bytes = amb_cloud_bytes_required(&config);
-        memory = std::aligned_alloc(AMB_ALIGNMENT, (bytes + AMB_ALIGNMENT - 1) / AMB_ALIGNMENT * AMB_ALIGNMENT);
-        status = amb_cloud_init(memory, bytes, &config, &cloud);
-    }
-    ~Cloud() { std::free(memory); }
-    amb_cloud_config config{};
-    std::size_t bytes = 0;
-    void *memory = nullptr;
-    amb_cloud *cloud = nullptr;
-    int status = AMB_E_STATE;
-};
-
 // What a frame of a hand turning in front of a still housing saw: the depth, and per pixel whether the
 // hand (1), the housing (2), the wall behind (3) or nothing (0).
 struct TurningHandFrame {
@@ -70,6 +51,28 @@ TurningHandFrame turning_hand_frame(double angle_rad) {
     return frame;
 }
 
+// A cloud of a frame's depth (status: amb_cloud_init's, then amb_cloud_from_depth's).
+struct Cloud {
+    explicit Cloud(const TurningHandFrame &frame) {
+        config.max_points = 640 * 480;
+        config.camera = kinect_camera();
+        config.min_depth_m = 0.4;
+        config.max_depth_m = 4.0;
+        config.max_depth_step_m = 0.02;
+        bytes = amb_cloud_bytes_required(&config);
+        memory = std::aligned_alloc(AMB_ALIGNMENT, (bytes + AMB_ALIGNMENT - 1) / AMB_ALIGNMENT * AMB_ALIGNMENT);
+        status = amb_cloud_init(memory, bytes, &config, &cloud);
+        const amb_depth_image depth = frame.view();
+        if (status == AMB_OK) status = amb_cloud_from_depth(cloud, &depth);
+    }
+    ~Cloud() { std::free(memory); }
+    amb_cloud_config config{};
+    std::size_t bytes = 0;
+    void *memory = nullptr;
+    amb_cloud *cloud = nullptr;
+    int status = AMB_E_STATE;
+};
+
 void expect_consistent(const amb_cloud *cloud) {
     const int32_t n = amb_cloud_size(cloud);
     const int32_t *pixels = amb_cloud_pixels(cloud);
@@ -81,11 +84,8 @@ void expect_consistent(const amb_cloud *cloud) {
 }
 
 TEST(CloudSelection, KeepsExactlyThePointsOfTheSetBlocks) {
-    Cloud c;
+    const Cloud c(turning_hand_frame(0.0));
     ASSERT_EQ(c.status, AMB_OK);
-    const TurningHandFrame frame = turning_hand_frame(0.0);
-    const amb_depth_image depth = frame.view();
-    ASSERT_EQ(amb_cloud_from_depth(c.cloud, &depth), AMB_OK);
     std::vector<int32_t> before(amb_cloud_pixels(c.cloud), amb_cloud_pixels(c.cloud) + amb_cloud_size(c.cloud));
     std::vector<std::uint8_t> blocks(80 * 60, 0);
     for (int b = 0; b < 80 * 60; ++b) blocks[b] = (b * 7) % 3 == 0;
@@ -99,10 +99,8 @@ TEST(CloudSelection, KeepsExactlyThePointsOfTheSetBlocks) {
 }
 
 TEST(CloudSelection, RefusesBlocksThatDoNotTileTheImage) {
-    Cloud c;
-    const TurningHandFrame frame = turning_hand_frame(0.0);
-    const amb_depth_image depth = frame.view();
-    ASSERT_EQ(amb_cloud_from_depth(c.cloud, &depth), AMB_OK);
+    const Cloud c(turning_hand_frame(0.0));
+    ASSERT_EQ(c.status, AMB_OK);
     const int32_t n = amb_cloud_size(c.cloud);
     std::vector<std::uint8_t> blocks(81 * 60, 1);
     EXPECT_EQ(amb_cloud_keep_blocks(c.cloud, blocks.data(), 81, 60), AMB_E_INVALID_ARGUMENT);
@@ -111,12 +109,11 @@ TEST(CloudSelection, RefusesBlocksThatDoNotTileTheImage) {
 }
 
 TEST(CloudSelection, DropsTheStillHousingAndKeepsTheTurningHand) {
-    Cloud c;
-    ASSERT_EQ(c.status, AMB_OK);
     const double turned = 20.0 * M_PI / 180.0;
     const TurningHandFrame reference = turning_hand_frame(0.0), now = turning_hand_frame(turned);
-    const amb_depth_image depth = now.view(), reference_depth = reference.view();
-    ASSERT_EQ(amb_cloud_from_depth(c.cloud, &depth), AMB_OK);
+    const amb_depth_image reference_depth = reference.view();
+    const Cloud c(now);
+    ASSERT_EQ(c.status, AMB_OK);
     // Where this frame's points were in the reference, had they turned with the hand.
     const Eigen::Matrix4d ref_now = hand_turn(turned).inverse().matrix();
     double T_ref_now[16];
@@ -151,10 +148,10 @@ TEST(CloudSelection, DropsTheStillHousingAndKeepsTheTurningHand) {
 }
 
 TEST(CloudSelection, DropsNothingWhenTheHandHasNotTurned) {
-    Cloud c;
     const TurningHandFrame frame = turning_hand_frame(0.0);
     const amb_depth_image depth = frame.view();
-    ASSERT_EQ(amb_cloud_from_depth(c.cloud, &depth), AMB_OK);
+    const Cloud c(frame);
+    ASSERT_EQ(c.status, AMB_OK);
     const int32_t n = amb_cloud_size(c.cloud);
     double identity[16];
     amb::transform_to_row_major(Eigen::Matrix4d::Identity(), identity);
@@ -165,10 +162,10 @@ TEST(CloudSelection, DropsNothingWhenTheHandHasNotTurned) {
 }
 
 TEST(CloudSelection, RefusesABadReferenceAndKeepsTheCloud) {
-    Cloud c;
     const TurningHandFrame frame = turning_hand_frame(0.0);
     const amb_depth_image depth = frame.view();
-    ASSERT_EQ(amb_cloud_from_depth(c.cloud, &depth), AMB_OK);
+    const Cloud c(frame);
+    ASSERT_EQ(c.status, AMB_OK);
     const int32_t n = amb_cloud_size(c.cloud);
     double identity[16], sheared[16];
     amb::transform_to_row_major(Eigen::Matrix4d::Identity(), identity);
