@@ -1,7 +1,7 @@
 // hand_tracker.cpp: Python face of firmware_host's HandTracker (Sec. 4.2.3): the hand's model built and
 // tracked frame by frame from numpy depth (and colour) images.
 //
-// Keyword options override hand_tracker_defaults(): phi_model_deg, d_max_m, confirm_count, confirm_merges,
+// Keyword options override hand_tracker_defaults(): phi_model_deg, d_max_m, merge_normal_angle_deg, confirm_count, confirm_merges,
 // capacity, max_depth_step_m, erosion_radius_px, normal_smoothing_px, subpixel_matching, model_normals,
 // coarse_stride, fine_max_distance_m, max_distance_m, max_normal_angle_deg, rect_padding_px, near_quantile,
 // near_margin_m.
@@ -45,6 +45,7 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
         const ::py::handle value = item.second;
         if (key == "phi_model_deg") c.phi_model_rad = value.cast<double>() * M_PI / 180.0;
         else if (key == "d_max_m") c.surfels.d_max_m = value.cast<double>();
+        else if (key == "merge_normal_angle_deg") c.surfels.max_normal_angle_rad = value.cast<double>() * M_PI / 180.0;
         else if (key == "confirm_count") c.surfels.confirm_count = value.cast<int>();
         else if (key == "confirm_merges") c.surfels.confirm_merges = value.cast<int>();
         else if (key == "capacity") c.surfels.capacity = value.cast<int>();
@@ -69,6 +70,7 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
     ::py::dict d;
     d["phi_model_deg"] = c.phi_model_rad * 180.0 / M_PI;
     d["d_max_m"] = c.surfels.d_max_m;
+    d["merge_normal_angle_deg"] = c.surfels.max_normal_angle_rad * 180.0 / M_PI;
     d["confirm_count"] = c.surfels.confirm_count;
     d["confirm_merges"] = c.surfels.confirm_merges;
     d["capacity"] = c.surfels.capacity;

@@ -80,12 +80,12 @@ private:
 void bind_surfel(::py::module_ &m) {
     ::py::class_<PySurfelModel>(m, "SurfelModel", "the fixed-capacity surfel model of the hand (Sec. 4.2.3.2)")
         .def(::py::init([](int capacity, int max_points, const amb_intrinsics &camera, double d_max_m, int confirm_count,
-                           int confirm_merges) {
+                           int confirm_merges, double max_normal_angle_rad) {
                  return new PySurfelModel(amb_surfel_model_config{capacity, max_points, camera, d_max_m, confirm_count,
-                                                                  confirm_merges});
+                                                                  confirm_merges, max_normal_angle_rad});
              }),
              ::py::arg("capacity"), ::py::arg("max_points"), ::py::arg("camera"), ::py::arg("d_max_m") = 0.01,
-             ::py::arg("confirm_count") = 0, ::py::arg("confirm_merges") = 0)
+             ::py::arg("confirm_count") = 0, ::py::arg("confirm_merges") = 0, ::py::arg("max_normal_angle_rad") = 0.0)
         .def("start", &PySurfelModel::start, ::py::arg("cloud"), ::py::arg("T_cam_model"),
              "empties the model and makes a surfel of every point (Eq. 4.8); returns the merge statistics")
         .def("merge", &PySurfelModel::merge, ::py::arg("cloud"), ::py::arg("T_cam_model"),

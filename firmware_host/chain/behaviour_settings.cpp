@@ -97,6 +97,7 @@ const std::vector<Key<HandModelSettings>> &hand_model_keys() {
         {"distal_rounds", &S::distal_rounds, non_negative},
         {"phi_model_deg", &S::phi_model_deg, {0.0, false, 90.0}},
         {"d_max_m", &S::d_max_m, positive},
+        {"merge_normal_angle_deg", &S::merge_normal_angle_deg, {0.0, true, 90.0}},
         {"confirm_count", &S::confirm_count, non_negative},
         {"confirm_merges", &S::confirm_merges, non_negative},
         {"capacity", &S::capacity, at_least_one},

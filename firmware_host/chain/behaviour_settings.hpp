@@ -76,6 +76,7 @@ struct HandModelSettings {
     // The hand tracker: cloud, ICP and surfel model.
     double phi_model_deg = 5.0;            // a merge every phi_model of rotation (Sec. 4.2.3.2)
     double d_max_m = 0.01;                 // the merge rules' depth threshold (Sec. 4.2.3.2)
+    double merge_normal_angle_deg = 0.0;   // a point turned further from its surfel is a new one; 0: never (the thesis)
     int confirm_count = 0;                 // unconfirmed surfels removed; 0: never (the thesis)
     int confirm_merges = 0;
     int capacity = 65536;                  // surfels

@@ -71,6 +71,7 @@ HandTrackerConfig hand_tracker_config(const RobotConfig &robot, const amb_intrin
     HandTrackerConfig c = hand_tracker_defaults(camera, robot.camera.depth_min_m, robot.camera.depth_max_m);
     c.phi_model_rad = s.phi_model_deg * M_PI / 180.0;
     c.surfels.d_max_m = s.d_max_m;
+    c.surfels.max_normal_angle_rad = s.merge_normal_angle_deg * M_PI / 180.0;
     c.surfels.confirm_count = s.confirm_count;
     c.surfels.confirm_merges = s.confirm_merges;
     c.surfels.capacity = s.capacity;

@@ -13,7 +13,8 @@ def behaviour_settings(description, overrides=""):
 
 # The thesis's own hand model (Sec. 4.2.3), every addition beyond it off, as overrides of the robot
 # description's [behaviours.hand_model]: no normal smoothing, no sub-pixel matching, the frame's normals in
-# the point-to-plane metric, no coarse phase, one ICP gate throughout, the first model the whole box (not the
+# the point-to-plane metric, no coarse phase, one ICP gate throughout, every
+# point within d_max averaged into its surfel whatever its normal, the first model the whole box (not the
 # wave's blocks), no removal of unconfirmed surfels nor of what stays behind the turning hand (neither from
 # the model nor from the merges), no distal turns.
 THESIS_HAND_MODEL = """[hand_model]
@@ -24,6 +25,7 @@ coarse_stride = 1
 fine_max_distance_m = 0.0
 confirm_count = 0
 confirm_merges = 0
+merge_normal_angle_deg = 0.0
 left_behind_tolerance_m = 0.0
 start_from_wave_blocks = false
 static_tolerance_m = 0.0

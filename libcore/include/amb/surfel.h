@@ -12,6 +12,10 @@
  *               camera axis than any view before, and the confirmation count grows by one;
  * and every point matched by no surfel adds a new surfel. Points without a normal are not used.
  *
+ * Beyond the thesis (as ElasticFusion's fusion does): with max_normal_angle_rad set, a point within d_max
+ * of its surfel whose normal is turned further than that from the surfel's is another surface (the side of
+ * a finger seen at a grazing angle beside its front) and adds a new surfel instead of being averaged in.
+ *
  * Beyond the thesis (as in Weise et al. 2009 and ElasticFusion): surfels that are not confirmed often enough
  * soon after their creation can be removed, which thins the duplicates that appear where new views do not
  * land exactly on old surfels. confirm_count = 0 keeps every surfel (the thesis).
@@ -35,6 +39,7 @@ typedef struct amb_surfel_model_config {
     double d_max_m;         /* the depth threshold of the merge rules (the thesis: 0.01) */
     int32_t confirm_count;  /* a surfel confirmed fewer times than this (counting its creation) ... */
     int32_t confirm_merges; /* ... this many merges after its creation is removed (confirm_count 0: never) */
+    double max_normal_angle_rad; /* a point's normal further from its surfel's is a new surfel (0: never, the thesis) */
 } amb_surfel_model_config;
 
 /* What one merge did. */

@@ -21,6 +21,8 @@ int SurfelModel::check_config(const Config &c, ErrorText &why) {
                         c.camera.width, c.camera.height, c.camera.fx, c.camera.fy);
     if (!(c.d_max_m > 0) || !std::isfinite(c.d_max_m))
         return why.fail(AMB_E_INVALID_ARGUMENT, "d_max_m %g must be > 0", c.d_max_m);
+    if (!(c.max_normal_angle_rad >= 0) || !(c.max_normal_angle_rad <= 3.14159265358979323846))
+        return why.fail(AMB_E_INVALID_ARGUMENT, "max_normal_angle_rad %g must be in [0, pi]", c.max_normal_angle_rad);
     if (c.confirm_count < 0) return why.fail(AMB_E_INVALID_ARGUMENT, "confirm_count %d must be >= 0", c.confirm_count);
     if (c.confirm_count > 0 && c.confirm_merges < 1)
         return why.fail(AMB_E_INVALID_ARGUMENT, "confirm_merges %d must be >= 1 when confirm_count is set",

@@ -38,6 +38,7 @@ TEST(BehaviourSettings, KeysLeftOutHaveTheThesisDefaults) {
     EXPECT_DOUBLE_EQ(settings.find_hand.lambda_hand, 0.52);       // Sec. 4.2.1
     EXPECT_DOUBLE_EQ(settings.hand_model.phi_model_deg, 5.0);     // Sec. 4.2.3.2
     EXPECT_DOUBLE_EQ(settings.hand_model.d_max_m, 0.01);          // Sec. 4.2.3.2
+    EXPECT_DOUBLE_EQ(settings.hand_model.merge_normal_angle_deg, 0.0);  // Sec. 4.2.3.2 averages whatever the normal
     EXPECT_EQ(settings.centre.joints, std::vector<std::string>{"pan"});
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,49 @@ TEST(SurfelModel, MergeAveragesNearPointsReplacesSurfelsFarInFrontAndIgnoresOccl
     ASSERT_EQ(f.merge(wider, &stats), AMB_OK);
     EXPECT_GT(stats.added, 20000);
     EXPECT_EQ(amb_surfel_model_count(f.model), n + stats.added);
+}
+
+TEST(SurfelModel, APointTurnedFromItsSurfelBeyondTheNormalAngleIsANewSurfel) {
+    // A wall face on at 1 m, then a plane through (0, 0, 1 m) turned 30 degrees about the vertical: in a
+    // band about the middle column its points lie within d_max of the wall's surfels.
+    Scene turned;
+    const double a = 30 * M_PI / 180;
+    turned.add(Plane{Eigen::Vector3d(std::sin(a), 0, -std::cos(a)), -std::cos(a) * 1.0});
+    const Rendering r = turned.render(kinect_camera(), Eigen::Isometry3d::Identity());
+    const std::vector<uint16_t> slanted(r.depth_mm.begin(), r.depth_mm.end());
+    int32_t wall_surfels = 0;
+    auto merged = [&](double max_normal_angle_deg, amb_surfel_merge_stats &stats) {
+        amb_surfel_model_config c = hand_surfel_config(800000);
+        c.max_normal_angle_rad = max_normal_angle_deg * M_PI / 180;
+        auto f = std::make_unique<Fusion>(c);
+        EXPECT_EQ(f->start(wall(1000)), AMB_OK);
+        wall_surfels = amb_surfel_model_count(f->model);
+        EXPECT_EQ(f->merge(slanted, &stats), AMB_OK);
+        return f;
+    };
+    // How many of the wall's surfels the merge turned from facing the camera.
+    auto turned_walls = [&](const Fusion &f) {
+        int32_t turned_surfels = 0;
+        for (int32_t i = 0; i < wall_surfels; ++i) turned_surfels += amb_surfel_model_normals(f.model)[3 * i + 2] > -0.999f;
+        return turned_surfels;
+    };
+    amb_surfel_merge_stats thesis{}, checked{}, loose{};
+    const auto averaged_in = merged(0.0, thesis);
+    const auto kept_apart = merged(20.0, checked);
+    merged(45.0, loose);
+    ASSERT_GT(thesis.averaged, 1000) << "the band where the two surfaces meet";
+    EXPECT_EQ(checked.averaged, 0) << "30 degrees apart: another surface";
+    EXPECT_EQ(checked.added, thesis.added + thesis.averaged);
+    EXPECT_EQ(loose.averaged, thesis.averaged) << "within 45 degrees: the same surface seen again";
+    // Where the turned plane lies far behind, the wall's surfels are replaced either way; in the band, the
+    // thesis averages the turned points into them, and kept apart they keep their normal.
+    EXPECT_EQ(turned_walls(*averaged_in), thesis.replaced + thesis.averaged);
+    EXPECT_EQ(turned_walls(*kept_apart), checked.replaced);
+    amb_surfel_model_config bad = hand_surfel_config(10);
+    bad.max_normal_angle_rad = -0.1;
+    char why[AMB_ERROR_TEXT_BYTES];
+    EXPECT_EQ(amb_surfel_model_check_config(&bad, why, sizeof why), AMB_E_INVALID_ARGUMENT);
+    EXPECT_NE(std::string(why).find("max_normal_angle_rad"), std::string::npos);
 }
 
 TEST(SurfelModel, AMoreDirectViewSetsTheColourAndAShallowerOneDoesNot) {
