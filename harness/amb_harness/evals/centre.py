@@ -1,7 +1,8 @@
 """amb eval centre: CentreHand (Algorithm 1, Sec. 4.2.2) from seeded random start poses with the hand in view.
 
 success: the true hand centre (of the rendered hand mask's bounding box) ends within 10 px of the image
-centre within 3 iterations of Algorithm 1. The simulated robot refuses (and counts) every command outside
+centre within 3 iterations of Algorithm 1. The behaviour itself may take up to 10 iterations, so that the
+3-iteration budget of success is the eval's, not the behaviour's own cap. The simulated robot refuses (and counts) every command outside
 the exploratory joint limits (Sec. 5.1.1). AMB_CENTRE_SCENES sets the number of start poses (100); the scenes run in parallel
 (amb_harness.scene_pool). The thesis brought the hand within 20 px in 3 steps from 6 starts (Sec. 4.3.1).
 """
@@ -17,7 +18,8 @@ from amb_harness.sim_robot import SimCamera, SimRobot
 
 DESCRIPTION = "CentreHand (Algorithm 1) from random visible start poses: success within 10 px in 3 iterations"
 SUCCESS_PX = 10.0
-MAX_ITERATIONS = 3
+SUCCESS_ITERATIONS = 3     # the budget success is judged by ...
+BEHAVIOUR_ITERATIONS = 10  # ... and the behaviour's own cap, which must not decide it
 
 
 def centre_in(description, scene):
@@ -26,7 +28,7 @@ def centre_in(description, scene):
     import amb_core
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
         robot, camera = SimRobot(world), SimCamera(world, depth=False)
-        result = amb_core.centre_hand(robot, camera, str(description.path), f"[centre]\nmax_iterations = {MAX_ITERATIONS}")
+        result = amb_core.centre_hand(robot, camera, str(description.path), f"[centre]\nmax_iterations = {BEHAVIOUR_ITERATIONS}")
         box = hand_box(world.frame_truth().hand_mask)
         c = description.camera
         error = np.hypot(0.5 * (box[0] + box[2]) - c.cx, 0.5 * (box[1] + box[3]) - c.cy) if box else np.inf
@@ -50,11 +52,13 @@ def measure(options):
     finite = [e for e in errors if np.isfinite(e)]
     metrics = {
         "scenes": scenes,
-        "success_rate": sum(o["error_px"] <= SUCCESS_PX and o["iterations"] <= MAX_ITERATIONS
+        "success_rate": sum(o["error_px"] <= SUCCESS_PX and o["iterations"] <= SUCCESS_ITERATIONS
                             for o in outcomes) / scenes,
         "median_px_error": float(np.median(finite)) if finite else None,
         "p90_px_error": float(np.percentile(finite, 90)) if finite else None,
         "mean_iterations": float(np.mean([o["iterations"] for o in outcomes])),
+        "behaviour_max_iterations": BEHAVIOUR_ITERATIONS,
+        "success_max_iterations": SUCCESS_ITERATIONS,
         "centred_by_own_estimate_rate": sum(o["centred"] for o in outcomes) / scenes,
         "commands_outside_limits": sum(o["outside"] for o in outcomes),
     }
