@@ -11,7 +11,9 @@ other poses; before homing, the hidden power-on offsets (Sec. 5.1.1) make most o
 
 The simulated arm is rigid and has no play, and every return is to the same whole encoder count, so
 after settling r is at the floor of floating point; at target reached it shows the drives' settling
-window (one encoder count of each joint). The thesis's 2.91 mm came from play in BERT's printed joints.
+window (one encoder count of each joint). The thesis's 2.91 mm came from play in BERT's printed joints, so
+r is reported as not comparable with it (repeatability_comparable: false) and the thesis's figure is not
+shown beside it until the simulated joints have backlash and compliance.
 """
 import os
 
@@ -23,7 +25,6 @@ from amb_harness.robot_description import exploratory_limits, load_robot_descrip
 from amb_harness.sim import SimWorld
 
 DESCRIPTION = "ISO 9283 repeatability (Eq. 3.1-3.5) and accuracy of the simulated arm over the EPOS path (Sec. 3.3)"
-THESIS_BERT_REPEATABILITY_MM = 2.91   # Sec. 3.3.1, Fig. 3.6
 THESIS_BERT_ACCURACY_MM = 30.0        # Sec. 3.3.1: every position within 3 cm of the commanded one
 SLOW_SPEED_FRACTION = 0.2             # of each joint's max speed: the hand well under 5 cm/s
 SETTLE_S = 0.5                        # held still after settling, before the hand is measured
@@ -107,6 +108,7 @@ def measure_arm(description, seed, repetitions):
         return {
             "repetitions": repetitions,
             "repeatability_mm": float(1e3 * r),
+            "repeatability_comparable": False,   # rigid joints without play (see above)
             "mean_distance_mm": float(1e3 * mean_distance),
             "sigma_mm": float(1e3 * sigma),
             "repeatability_at_target_reached_mm": float(1e3 * repeatability(marks_at_target_reached)[0]),
@@ -123,6 +125,5 @@ def measure(options):
     description = load_robot_description(options.robot)
     repetitions = int(os.environ.get("AMB_REPEATABILITY_N", "10"))
     metrics = measure_arm(description, options.seed, repetitions)
-    metrics["thesis_bert_repeatability_mm"] = THESIS_BERT_REPEATABILITY_MM
     metrics["thesis_bert_accuracy_mm"] = THESIS_BERT_ACCURACY_MM
     return {"metrics": metrics, "peers": {}}

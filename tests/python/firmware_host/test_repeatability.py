@@ -63,8 +63,10 @@ def test_the_arm_returns_to_its_mark_over_the_epos_path(description):
     metrics = eval_repeatability.measure_arm(description, seed=0, repetitions=3)
     assert not metrics["halted"]
     assert metrics["mean_move_away_mm"] > 50.0  # it did go away each time
-    # The thesis's BERT (2.91 mm) is the floor; the rigid simulated arm returns to the same encoder counts.
-    assert metrics["repeatability_mm"] <= eval_repeatability.THESIS_BERT_REPEATABILITY_MM
+    # The rigid simulated arm returns to the same encoder counts: r within a micron (not comparable with
+    # the thesis's 2.91 mm, which came from play in BERT's joints, and reported so).
+    assert metrics["repeatability_mm"] <= 1e-3
+    assert metrics["repeatability_comparable"] is False
     # At target reached every joint is within one encoder count: the hand within that much of each
     # joint's turn at a reach of at most 1 m, and r = l_bar + 3 sigma within 8 times the sum.
     counts_m = sum(j.encoder_count_rad * 1.0 for j in description.joints if j.group == "arm")
