@@ -6,7 +6,8 @@
   machine to a profile position move, and our master configures and drives a python-canopen LocalNode
   (SDO expedited and segmented, PDOs on SYNC), both over a socketpair.
 - fault_cases_safe / fault_cases_total and limit_violations: the fault and property tests of the C++
-  suite (EposFaults.*, EposProperty.*) run and read back from GoogleTest's JSON report.
+  suite (EposFaults.*, EposProperty.*) run and read back from GoogleTest's JSON report; a case is safe
+  when it ran to its end and passed (a skipped one is not).
 """
 import json
 import re
@@ -283,17 +284,29 @@ def our_master_drives_local_node(canopen, node_id=5):
 
 # ---- the fault and property tests ------------------------------------------------------------------------
 
-def run_fault_tests():
-    """Runs EposFaults.* and EposProperty.* of the C++ suite; returns (safe, total, limit_violations)."""
+def ran_and_passed(test):
+    """Whether a test of GoogleTest's JSON report ran to its end without a failure (a skipped or disabled
+    test did not: it proves nothing safe)."""
+    return test.get("status") == "RUN" and test.get("result") == "COMPLETED" and "failures" not in test
+
+
+def gtest_cases(test_filter, env=None):
+    """The cases of the C++ firmware_host suite that test_filter selects, run, as GoogleTest's JSON report
+    gives them (env: the environment to run it in, None: this one)."""
     program = BUILD / "tests" / "cpp" / "firmware_host" / "firmware_host_tests"
     with tempfile.TemporaryDirectory() as folder:
         report = Path(folder) / "report.json"
-        subprocess.run([str(program), "--gtest_filter=EposFaults.*:EposProperty.*", f"--gtest_output=json:{report}"],
-                       capture_output=True, text=True)
+        subprocess.run([str(program), f"--gtest_filter={test_filter}", f"--gtest_output=json:{report}"],
+                       capture_output=True, text=True, env=env)
         results = json.loads(report.read_text())
-    tests = [t for suite in results["testsuites"] for t in suite["testsuite"]]
+    return [t for suite in results["testsuites"] for t in suite["testsuite"]]
+
+
+def run_fault_tests():
+    """Runs EposFaults.* and EposProperty.* of the C++ suite; returns (safe, total, limit_violations)."""
+    tests = gtest_cases("EposFaults.*:EposProperty.*")
     faults = [t for t in tests if t["classname"] == "EposFaults"]
-    safe = sum(1 for t in faults if "failures" not in t)
+    safe = sum(1 for t in faults if ran_and_passed(t))
     prop = [t for t in tests if t["classname"] == "EposProperty"]
     violations = int(prop[0]["limit_violations"]) if prop and "limit_violations" in prop[0] else None
     return safe, len(faults), violations

@@ -1,5 +1,7 @@
 """The CANopen stack against references it did not write: Wireshark's dissection of a real EPOS capture and
 python-canopen (a separate implementation) as master and as slave, both over the socketpair transport."""
+import os
+
 import pytest
 
 from amb_harness.evals import canopen as canopen_eval
@@ -54,3 +56,14 @@ def test_our_master_configures_and_drives_a_python_canopen_local_node(build_dir,
     targets = [target for _, target in result["rpdos_received"]]
     assert targets == sorted(targets) and targets[0] > 1000
     assert result["ok"]
+
+
+def test_a_fault_case_counts_as_safe_only_when_it_ran_and_passed(build_dir, tmp_path):
+    # Without the shared capture its test skips: a skipped case proves nothing safe.
+    env = dict(os.environ, AMB_SHARED_DATA=str(tmp_path / "absent"))
+    cases = {t["name"]: t for t in canopen_eval.gtest_cases("EposCapture.ReadsAll149Frames:EposFaults.FollowingErrorHalts", env)}
+    assert cases["ReadsAll149Frames"]["result"] == "SKIPPED"
+    assert not canopen_eval.ran_and_passed(cases["ReadsAll149Frames"])
+    assert canopen_eval.ran_and_passed(cases["FollowingErrorHalts"])
+    failed = dict(cases["FollowingErrorHalts"], failures=[{"failure": "expected halt"}])
+    assert not canopen_eval.ran_and_passed(failed)
