@@ -17,7 +17,7 @@ def python_canopen():
 def capture(shared_data, build_dir):
     path = shared_data / "epos_capture" / "canopen_ok.pcapng"
     if not path.exists():
-        pytest.skip(f"the real EPOS capture {path} is absent")
+        pytest.skip(f"the shared real data's EPOS capture {path} is absent")
     return path
 
 
