@@ -12,6 +12,8 @@ outside the exploratory limits. Each world's models folder is kept in build/resu
   truth_reads_during_chain    reads of the world's truth while any chain ran (all worlds): must be 0
   commands_outside_limits     commands the robot refused as outside the exploratory limits (all worlds)
   rms_mm_median               the hand model against the true mesh (metrics/surfel_model.py)
+  model_to_mesh_rms_mm_median, off_mesh_surfel_fraction_median   the other way round: the surfels' distance
+                              to the true mesh, and the share farther than 3 mm (what is not on the hand)
   axis_dir_err_deg_max_median, axis_pos_err_mm_max_median   each world's worst axis (metrics/chain.py)
   pred_err_mm_p95_median      the 95th percentile of each world's grid prediction errors
   robot_time_s_median         robot time of the whole chain (all worlds that finished)
@@ -80,6 +82,8 @@ def measure(options):
         "commands_outside_limits": sum(o["refused"] for o in outcomes),
         "rms_mm_median": median(finished, "rms_mm"),
         "coverage_median": median(finished, "coverage"),
+        "model_to_mesh_rms_mm_median": median(finished, "model_to_mesh_rms_mm"),
+        "off_mesh_surfel_fraction_median": median(finished, "off_mesh_surfel_fraction"),
         "axis_dir_err_deg_max_median": median(finished, "axis_dir_err_deg_max"),
         "axis_pos_err_mm_max_median": median(finished, "axis_pos_err_mm_max"),
         "pred_err_mm_p95_median": median(finished, "pred_err_mm_p95"),

@@ -11,7 +11,9 @@ d_max study of Fig. 4.7. The runs go in parallel (amb_harness.scene_pool).
 
 The model is written to build/results/hand_model.ply (binary PLY, readable by MeshLab and the rest).
 metrics: rms_mm (goal <= 2.0, the thesis 4 mm), surfels, build_s (robot time of the layer), coverage, the
-tracker's drift by the layer's end; the same for each variant.
+other way round model_to_mesh_rms_mm (goal <= 2.0) and off_mesh_surfel_fraction (surfels farther than 3 mm
+from the true mesh, such as a wrist housing or the background; goal <= 0.05), the tracker's drift by the
+layer's end; the same for each variant.
 """
 import shutil
 

@@ -18,7 +18,8 @@ from amb_harness.kinematics.errors import axis_errors, grid_errors, joint_types
 from amb_harness.kinematics.grid_test import run_grid
 from amb_harness.kinematics.model_file import load_model
 from amb_harness.kinematics.true_axes import true_axes_in_camera
-from amb_harness.metrics.surfel_model import MESH_SAMPLES, model_against_mesh, sample_mesh, seen_mask
+from amb_harness.metrics.surfel_model import (MESH_SAMPLES, mesh_as_discs, model_against_mesh, model_to_mesh, sample_mesh,
+                                             seen_mask)
 from amb_harness.metrics.tracking import rotation_angle_deg
 from amb_harness.runs.chain import hand_model_state
 
@@ -45,7 +46,8 @@ def T_hand_model(run, world, camera):
 
 
 def score_hand_model(run, world, camera):
-    """rms_mm, coverage, seen_mesh_samples, drift_mm and drift_deg of the chain's hand model."""
+    """rms_mm, coverage, seen_mesh_samples, model_to_mesh_rms_mm, off_mesh_surfel_fraction, drift_mm and
+    drift_deg of the chain's hand model."""
     import amb_core
     record = finished(run, "hand_model")
     if record is None:
@@ -60,6 +62,8 @@ def score_hand_model(run, world, camera):
     placed = T_hand_model(run, world, camera)
     run.scores.update(model_against_mesh(surfels["positions"], surfels["normals"], surfels["radii"].ravel(), placed,
                                          samples[seen]))
+    discs = mesh_as_discs(truth["hand_vertices"], truth["hand_faces"], np.random.default_rng(run.seed))
+    run.scores.update(model_to_mesh(surfels["positions"], placed, discs))
     # The tracker's pose at the layer's end against the truth there (the model frame carried by each).
     last_time, last_readings = frames[-1]
     T_cam_hand_end, _ = world.truth_at(last_time, last_readings + offsets)

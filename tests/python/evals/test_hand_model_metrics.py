@@ -67,3 +67,24 @@ def test_tracking_errors_are_the_model_points_offset_and_the_rotation_left_over(
     assert translation.shape == rotation.shape == (3, 3)
     np.testing.assert_allclose(translation, np.tile(shift, (3, 1)), atol=1e-12)
     np.testing.assert_allclose(rotation, np.tile(turn, (3, 1)), atol=1e-12)
+
+
+def test_the_model_to_mesh_distance_is_each_surfels_to_the_true_surface():
+    # A 10 cm square in z = 0; surfels on it, 1 mm and 5 mm above it, and 2 cm beyond its edge.
+    vertices = np.array([[0, 0, 0], [0.1, 0, 0], [0.1, 0.1, 0], [0, 0.1, 0]], float)
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    discs = surfel_model.mesh_as_discs(vertices, faces, np.random.default_rng(4), count=20000)
+    rng = np.random.default_rng(5)
+    on = np.c_[rng.uniform(0.01, 0.09, (300, 2)), np.zeros(300)]
+    positions = np.r_[on, [[0.05, 0.05, 0.001], [0.05, 0.05, 0.005], [0.12, 0.05, 0.0]]]
+    shift = np.eye(4)
+    figures = surfel_model.model_to_mesh(positions, shift, discs)
+    # Of the 303, two are farther than 3 mm (5 mm above, 2 cm beyond); 1 mm above is on the hand.
+    assert figures["off_mesh_surfel_fraction"] == pytest.approx(2 / 303)
+    # Beyond an edge the discs reach out by up to their radius.
+    radius = discs[2][0]
+    rms = [1000 * np.sqrt((0.001 ** 2 + 0.005 ** 2 + beyond ** 2) / 303) for beyond in (0.02 - radius, 0.02)]
+    assert rms[0] - 0.01 <= figures["model_to_mesh_rms_mm"] <= rms[1] + 0.01
+    # The model's frame placed 1 cm above the hand's: every surfel 1 cm off.
+    shift[:3, 3] = [0.0, 0.0, 0.01]
+    assert surfel_model.model_to_mesh(on, shift, discs)["off_mesh_surfel_fraction"] == 1.0
