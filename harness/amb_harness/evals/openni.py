@@ -11,7 +11,8 @@ the pixels, decoded here with Pillow):
 - frames: frames replayed; dropped: frames lost reading the fixture at the camera's own pace (30 Hz);
 - per_frame_overhead_ms: OpenNI2Camera's copy and checks per frame, after OpenNI2 hands the frames over;
 - allocations_per_frame: heap allocations per frame that OpenNI2Camera adds to those of OpenNI2 itself
-  (peer "openni2": the same frames read through OpenNI2 alone), rounded to a whole number;
+  (peer "openni2": the same frames read through OpenNI2 alone), as measured, not rounded (a fraction is an
+  allocation some frames make);
 - intrinsics_error_px: the largest difference between the fixture's intrinsics and those OpenNI2Camera
   derives from the fields of view the driver reports;
 - wave_same_box: LocateHandWithWave, recorded on the simulated robot (a scene with distractors and
@@ -141,6 +142,7 @@ def measure(options):
     k = direct["intrinsics"]
     camera = meta["camera"]
     counted = max(direct["counted_frames"], 1)
+    bare_per_frame = bare["allocations"] / max(bare["counted_frames"], 1)
     return {
         "metrics": {
             "roundtrip_exact": matches_fixture(replay, truth, times),
@@ -149,13 +151,13 @@ def measure(options):
             "fixture_frames": len(truth),
             "dropped": paced["dropped"],
             "per_frame_overhead_ms": direct["copy_ms_per_frame"],
-            "allocations_per_frame": int(round((direct["allocations"] - bare["allocations"]) / counted)),
+            "allocations_per_frame": direct["allocations"] / counted - bare_per_frame,
             "intrinsics_error_px": max(abs(k[key] - camera[key]) for key in ("fx", "fy", "cx", "cy")),
             "wave_same_box": wave["same_box"],
             "wave_box": wave["box"],
             "wave_ncc_max_diff": wave["ncc_max_diff"],
         },
-        "peers": {"openni2": {"allocations_per_frame": bare["allocations"] / max(bare["counted_frames"], 1)}},
+        "peers": {"openni2": {"allocations_per_frame": bare_per_frame}},
     }
 
 
