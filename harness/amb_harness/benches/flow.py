@@ -1,11 +1,22 @@
 """amb bench flow: block-matching flow (Sec. 4.2.1) per kernel against OpenCV's DIS optical flow.
 
-The frames are a real optical-flow pair (OpenCV's rubberwhale1/2 from Debian's opencv-doc, resized to
-640x480 and made grey) pushed alternately, so every push computes the flow of a real motion; without the
-download, seeded noise and its shift by (3, -2) pixels stand in (noted in the metrics). Every kernel and
-DIS (ULTRAFAST preset, one thread) run in turn within each repetition, so that a busy machine slows all
-of them alike; each figure is the median over the repetitions after a warm-up. Allocations per frame are
-counted by a C++ program that replaces malloc (tests/support/allocation_counter.cpp) over the same frames.
+The two do different work: our block flow finds one displacement per 8x8 block by SAD full search within
+R = 8 px (integer, or refined to sub-pixel), DIS a dense flow, one vector per pixel. The time ratio is kept
+and labelled so (work); endpoint_error_px says what each gets for its time, on the same frames.
+
+Timing: a real optical-flow pair (OpenCV's rubberwhale1/2 from Debian's opencv-doc, resized to 640x480 and
+made grey) pushed alternately, so every push computes the flow of a real motion; without the download,
+seeded noise and its shift by (3, -2) pixels stand in (noted in the metrics). Every kernel and DIS
+(ULTRAFAST preset, one thread) run in turn within each repetition, so that a busy machine slows all of them
+alike; each figure is the median over the repetitions after a warm-up.
+
+Accuracy: the first frame and its warp by a known motion (ACCURACY_MOTION: a turn about the image centre and
+a sub-pixel shift, bicubic), whose true flow is known at every pixel; endpoint_error_px is the median, over
+the blocks at least a search radius from the border, of the distance between each method's flow at the
+block's centre (DIS: the mean of the four pixels there) and the true flow there.
+
+Allocations per frame are counted by a C++ program that replaces malloc (tests/support/allocation_counter.cpp)
+over the same frames, for the integer and the sub-pixel block flow.
 """
 import importlib
 import json
@@ -27,6 +38,8 @@ WIDTH, HEIGHT, RADIUS = 640, 480, 8
 KERNELS = ("scalar", "sse2", "avx2")
 REPETITIONS = 7
 PUSHES_PER_REPETITION = 20
+ACCURACY_MOTION = {"turn_deg": 1.0, "shift_px": (2.4, -1.3)}
+BLOCK = 8
 ALLOCATION_COUNTER = BUILD / "tests" / "cpp" / "libcore" / "flow" / "libcore_flow_allocations"
 
 
@@ -70,7 +83,7 @@ def time_dis(dis, frames):
     return (time.perf_counter() - start) / PUSHES_PER_REPETITION * 1e3
 
 
-def allocations_per_frame(frames, kernel):
+def allocations_per_frame(frames, kernel, subpixel):
     """Allocations per push counted in C++, or None when the counting program was not built."""
     if not ALLOCATION_COUNTER.exists():
         print(f"amb bench flow: {ALLOCATION_COUNTER} is not built (GoogleTest missing?)", file=sys.stderr)
@@ -78,10 +91,35 @@ def allocations_per_frame(frames, kernel):
     with tempfile.TemporaryDirectory() as scratch:
         raw = Path(scratch) / "frames.raw"
         raw.write_bytes(b"".join(frames[i % 2].tobytes() for i in range(PUSHES_PER_REPETITION)))
-        out = subprocess.run([str(ALLOCATION_COUNTER), str(raw), str(WIDTH), str(HEIGHT), str(RADIUS), kernel, "none"],
+        out = subprocess.run([str(ALLOCATION_COUNTER), str(raw), str(WIDTH), str(HEIGHT), str(RADIUS), kernel, subpixel],
                              check=True, capture_output=True, text=True).stdout
     counted = json.loads(out)
     return counted["allocations"] / counted["frames"]
+
+
+def endpoint_errors(amb_core, cv2, first):
+    """The median endpoint error (px) of the integer and sub-pixel block flow and of DIS against the true
+    flow of first warped by ACCURACY_MOTION."""
+    motion = cv2.getRotationMatrix2D((WIDTH / 2, HEIGHT / 2), ACCURACY_MOTION["turn_deg"], 1.0)
+    motion[:, 2] += ACCURACY_MOTION["shift_px"]
+    second = cv2.warpAffine(first, motion, (WIDTH, HEIGHT), flags=cv2.INTER_CUBIC, borderMode=cv2.BORDER_REFLECT)
+    by, bx = np.mgrid[0:HEIGHT // BLOCK, 0:WIDTH // BLOCK]
+    cx, cy = BLOCK * bx + (BLOCK - 1) / 2, BLOCK * by + (BLOCK - 1) / 2
+    true = np.stack([motion[0, 0] * cx + motion[0, 1] * cy + motion[0, 2] - cx,
+                     motion[1, 0] * cx + motion[1, 1] * cy + motion[1, 2] - cy], axis=-1)
+    margin = RADIUS + BLOCK
+    inner = (cx > margin) & (cx < WIDTH - margin) & (cy > margin) & (cy < HEIGHT - margin)
+    found = {}
+    for name, subpixel in (("block_flow", "none"), ("block_flow_subpixel", "equiangular")):
+        flow = amb_core.BlockFlow(WIDTH, HEIGHT, RADIUS, subpixel=subpixel)
+        flow.push(first)
+        flow.push(second)
+        found[name] = np.stack([flow.motions["dx"], flow.motions["dy"]], axis=-1)
+    dense = cv2.DISOpticalFlow_create(cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST).calc(first, second, None)
+    centre = BLOCK // 2 - 1
+    found["dis_ultrafast"] = dense.reshape(HEIGHT // BLOCK, BLOCK, WIDTH // BLOCK, BLOCK, 2)[
+        :, centre:centre + 2, :, centre:centre + 2].mean(axis=(1, 3))
+    return {name: float(np.median(np.linalg.norm(flow - true, axis=-1)[inner])) for name, flow in found.items()}
 
 
 def measure(options):
@@ -109,11 +147,17 @@ def measure(options):
         "ms_per_frame_subpixel": median["refined"],
         "dis_ultrafast_ms": median["dis"],
         f"dis_ultrafast_over_{fastest}": median["dis"] / median[fastest],
-        "allocations_per_frame": allocations_per_frame(frames, "auto"),
+        "allocations_per_frame": allocations_per_frame(frames, "auto", "none"),
+        "allocations_per_frame_subpixel": allocations_per_frame(frames, "auto", "equiangular"),
+        "endpoint_error_px": endpoint_errors(amb_core, cv2, frames[0]),
+        "accuracy_motion": ACCURACY_MOTION,
+        "work": {"block_flow": f"one displacement per {BLOCK}x{BLOCK} block, SAD full search within {RADIUS} px",
+                 "dis_ultrafast": "dense: one flow vector per pixel"},
         "frame_size": f"{WIDTH}x{HEIGHT}",
         "radius_px": RADIUS,
         "repetitions": REPETITIONS,
         "frames": source,
     }
-    peers = {"opencv_dis_ultrafast": {"ms_per_frame": median["dis"], "version": cv2.__version__, "threads": 1}}
+    peers = {"opencv_dis_ultrafast": {"ms_per_frame": median["dis"], "version": cv2.__version__, "threads": 1,
+                                      "settings": "DISOPTICAL_FLOW_PRESET_ULTRAFAST", "work": "dense per-pixel flow"}}
     return {"metrics": metrics, "peers": peers}
