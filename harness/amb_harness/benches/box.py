@@ -5,8 +5,8 @@ hinge test runs it: the onboard frame preparation (Gaussian smoothing, Sobel, Ca
 one planar tracking step (Sec. 6.4.4.4, DIRECT-L with at most 300 evaluations, ending sooner once its best
 state's rectangle is 3^-4 of the search box); the full 7-dimensional step is timed as well. Each figure is
 the median of REPETITIONS runs over the frames after a warm-up, the process pinned to one core. Allocations
-per frame are counted by a C++ program that replaces malloc over the same frames (the tracker's, which must
-be 0, and OpenCV's inside the preparation, reported as they are).
+per frame are counted by a C++ program that replaces malloc over the same frames (the tracker's, planar and
+full, which must be 0, and OpenCV's inside the preparation, reported as they are).
 
 DIRECT-L against NLopt (pinned below, installed into build/peers/ on first use): on the standard test
 functions each stops at Gablonsky and Kelley's accuracy (0.01% of the minimum) and the evaluations they
@@ -146,11 +146,12 @@ def time_frames(session, frames, start, options):
             float(np.mean(evaluations)))
 
 
-def allocations(session, frames, start):
-    """(prepare, track) allocations per frame counted in C++, or (None, None) without the program."""
+def allocations(session, frames, start, planar, full):
+    """(prepare, planar track, full track) allocations per frame counted in C++, or Nones without the
+    program; planar and full: the steps' options."""
     if not ALLOCATION_COUNTER.exists():
         print(f"amb bench box: {ALLOCATION_COUNTER} is not built (GoogleTest or OpenCV missing?)", file=sys.stderr)
-        return None, None
+        return None, None, None
     points, (first, second) = session.model.edge_points, session.model.hinges[0]
     with tempfile.TemporaryDirectory() as scratch:
         raw = Path(scratch) / "frames.rgb"
@@ -160,13 +161,22 @@ def allocations(session, frames, start):
         lines += [f"{x:.17g} {y:.17g}" for x, y in points]
         lines += [f"{first} {second}", " ".join(f"{v:.17g}" for v in np.asarray(start["T_cam_box"]).flatten()),
                   f"{float(start['hinge_angles'][0]):.17g}", str(raw), str(len(frames))]
+        lines += [" ".join(str(v) for v in track_options_record(step)) for step in (planar, full)]
         scene = Path(scratch) / "scene.txt"
         scene.write_text("\n".join(lines) + "\n")
         run = subprocess.run([str(ALLOCATION_COUNTER), str(scene)], capture_output=True, text=True)
         if run.returncode != 0:
             raise SystemExit(f"amb bench box: {ALLOCATION_COUNTER.name} failed: {run.stderr.strip()}")
         counted = json.loads(run.stdout)
-    return counted["prepare_allocations"] / counted["frames"], counted["track_allocations"] / counted["frames"]
+    return tuple(counted[key] / counted["frames"] for key in ("prepare_allocations", "track_allocations",
+                                                              "full_track_allocations"))
+
+
+def track_options_record(options):
+    """A step's options as amb_box_track_options' fields, in order."""
+    modes = {"full": 0, "planar": 1}
+    return (modes[options["mode"]], options.get("planar_hinge", -1), options["max_translation_m"],
+            options["max_rotation_rad"], options["max_hinge_change_rad"], options["max_evaluations"])
 
 
 def tracking_objective_comparison(amb_core, nlopt, session, frames, tracked):
@@ -208,7 +218,7 @@ def measure(options):
     full = dict(mode="full", max_translation_m=0.004, max_rotation_rad=0.02, max_hinge_change_rad=0.12, max_evaluations=800)
     prepare_ms, track_ms, cpu_ms, evaluations = time_frames(session, frames, start, planar)
     _, full_track_ms, _, full_evaluations = time_frames(session, frames, start, full)
-    prepare_allocations, track_allocations = allocations(session, frames, start)
+    prepare_allocations, track_allocations, full_track_allocations = allocations(session, frames, start, planar, full)
 
     functions, ratios, same = {}, [], True
     for name, f, lower, upper, minimum in standard_functions():
@@ -229,6 +239,7 @@ def measure(options):
         "evals_per_frame": evaluations,
         "full_evals_per_frame": full_evaluations,
         "allocations_per_frame": track_allocations,
+        "allocations_per_frame_full": full_track_allocations,
         "prepare_allocations_per_frame": prepare_allocations,
         "direct_l": functions,
         "evals_ratio": float(np.exp(np.mean(np.log(ratios)))),
@@ -239,6 +250,7 @@ def measure(options):
         "frame_size": f"{session.camera[4]}x{session.camera[5]}",
         "repetitions": REPETITIONS,
     }
-    peers = {"nlopt_direct_l": {"version": nlopt.__version__, "evaluations": {k: v["nlopt_evaluations"] for k, v in functions.items()},
+    peers = {"nlopt_direct_l": {"version": nlopt.__version__, "threads": 1, "settings": "GN_DIRECT_L, stopval and maxeval as ours",
+                                "evaluations": {k: v["nlopt_evaluations"] for k, v in functions.items()},
                                 "tracking_evaluations": theirs_tracking}}
     return {"metrics": metrics, "peers": peers}

@@ -82,4 +82,7 @@ def measure(options):
         "allocations_per_cycle": mine["allocations_per_cycle"],
         "speedup_vs_python_canopen": peer_us / mine["cycle_us"],
     }
-    return {"metrics": metrics, "peers": {"python_canopen": {"cycle_us": peer_us}}}
+    import canopen
+    peers = {"python_canopen": {"cycle_us": peer_us, "version": canopen.__version__, "threads": 1,
+                                "settings": "Network over the socketpair bus, 9 RemoteNodes, SYNC + RPDO1 + TPDO1 decoding"}}
+    return {"metrics": metrics, "peers": peers}

@@ -2,19 +2,30 @@
 
 The frames are the simulated robot's (noise model on): the hand model is the one the chain builds
 (find_hand, centre, hand_model: runs/chain.py), read back from its models folder and cut to 20,000 surfels
-(a seeded random subset); then the arm moves and each frame is tracked from the previous frame's true pose. Our time per frame is the whole step: the frame to a
-filtered, oriented cloud (box, normals) and projective ICP to convergence, on one core (libcore is
+(a seeded random subset); then the arm moves. Our time per frame is the whole step of HandTracker::track:
+the frame to a filtered, oriented cloud (box, normals, colour) and projective ICP to convergence (a
+rotation update under 1e-4 rad and a translation update under 2e-5 m), on one core (libcore is
 single-threaded). merge_ms is the time of merging one aligned frame into the 20k model.
 
-Peers on the same frames, one thread each, from the same starting poses:
-- Open3D's registration_icp, point-to-plane, from the model's points to the frame's filtered cloud with our
-  normals (the same input as our ICP; its time is the registration alone);
-- OpenCV's rgbd ICP odometry (contrib), frame to frame on the depth images masked to the hand's box (its
-  own pyramid and normals included, as it computes them).
+Two tasks, each method on the same frames:
+- one frame from the truth: each frame tracked from the previous frame's true pose; trans_err_mm and
+  rot_err_deg are the mean errors of the model's centroid (mm) and of the rotation (degrees) against the
+  truth, and ms_per_frame and iterations_per_frame the means per frame;
+- the sequence: the first frame from the truth, every later one from the method's own estimate of the one
+  before, never re-seeded; drift_mm and drift_deg are the errors at the last frame, drift_max_mm the worst.
+
+Peers, one thread each:
+- Open3D's ICP (open3d.t.pipelines.registration.icp), point-to-plane, from the model's points to the frame's
+  filtered cloud with our normals: the same input and the same frame-to-model task as our ICP, its time the
+  registration alone. At its own defaults (relative fitness and RMSE 1e-6, at most 30 iterations), and
+  matched: exactly as many iterations as ours took on each frame (relative criteria 0).
+- OpenCV's rgbd ICP odometry (contrib): a different task, frame to frame on the depth images masked to the
+  hand's box (its own pyramid and normals included, as it computes them); the previous frame stands for the
+  model. It does not report the iterations it ran, only its caps per pyramid level.
 Both are installed by this bench into build/peers/ when missing, at the versions pinned below. Times are the
-median over REPETITIONS repetitions after a warm-up, every method timed within each repetition. Pose errors
-are those of the model's centroid (mm) and the rotation (degrees) against the truth, mean over the frames.
-allocations_per_frame is counted by a C++ program that replaces malloc (tests/support/allocation_counter.cpp).
+median over REPETITIONS repetitions after a warm-up, every method timed within each repetition.
+allocations_per_frame is counted inside HandTracker::track with colour (and allocations_per_merge inside
+HandTracker::merge) by a C++ program that replaces malloc (tests/cpp/behaviours/hand_tracker_allocations.cpp).
 """
 import importlib
 import json
@@ -42,7 +53,7 @@ OPENCV_REQUIREMENT = "opencv-contrib-python-headless==4.14.0.94"
 MODEL_SURFELS = 20000
 ARENA_SURFELS = 65536
 REPETITIONS = 7
-ALLOCATION_COUNTER = BUILD / "tests" / "libcore_icp_allocations"
+ALLOCATION_COUNTER = BUILD / "tests" / "hand_tracker_allocations"
 
 
 def import_open3d():
@@ -89,10 +100,12 @@ class Ours:
         self.tracker, self.saved = tracker, saved
 
     def track(self, frame, guess):
+        """(seconds, pose, iterations) of tracking frame from guess."""
         self.tracker.T_cam_model = guess
         start = time.perf_counter()
         self.tracker.track(frame.depth_mm, frame.rgb, frame.time_s)
-        return time.perf_counter() - start, self.tracker.T_cam_model
+        elapsed = time.perf_counter() - start
+        return elapsed, self.tracker.T_cam_model, int(self.tracker.last_alignment["iterations"])
 
     def merge_time(self):
         start = time.perf_counter()
@@ -103,21 +116,30 @@ class Ours:
 
 
 class Open3dIcp:
+    """Open3D's point-to-plane ICP from the model's points; max_iteration None: its default criteria, else
+    that many iterations exactly (relative criteria 0)."""
+
+    DEFAULTS = {"relative_fitness": 1e-6, "relative_rmse": 1e-6, "max_iteration": 30}
+
     def __init__(self, open3d, saved, max_distance_m):
         self.o3d = open3d
-        self.source = open3d.geometry.PointCloud(open3d.utility.Vector3dVector(saved["positions"].astype(np.float64)))
+        self.source = open3d.t.geometry.PointCloud(open3d.core.Tensor(saved["positions"].astype(np.float64)))
         self.max_distance_m = max_distance_m
-        registration = open3d.pipelines.registration
-        self.estimation = registration.TransformationEstimationPointToPlane()
-        self.criteria = registration.ICPConvergenceCriteria(relative_fitness=1e-6, relative_rmse=1e-6, max_iteration=30)
+        self.estimation = open3d.t.pipelines.registration.TransformationEstimationPointToPlane()
 
-    def track(self, cloud_points, cloud_normals, guess):
-        target = self.o3d.geometry.PointCloud(self.o3d.utility.Vector3dVector(cloud_points.astype(np.float64)))
-        target.normals = self.o3d.utility.Vector3dVector(cloud_normals.astype(np.float64))
+    def track(self, cloud_points, cloud_normals, guess, max_iteration=None):
+        """(seconds, pose, iterations) of aligning the model with a frame's cloud from guess."""
+        registration = self.o3d.t.pipelines.registration
+        criteria = (registration.ICPConvergenceCriteria(**self.DEFAULTS) if max_iteration is None else
+                    registration.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0,
+                                                        max_iteration=max_iteration))
+        target = self.o3d.t.geometry.PointCloud(self.o3d.core.Tensor(cloud_points.astype(np.float64)))
+        target.point.normals = self.o3d.core.Tensor(cloud_normals.astype(np.float64))
+        init = self.o3d.core.Tensor(np.ascontiguousarray(guess, np.float64))
         start = time.perf_counter()
-        result = self.o3d.pipelines.registration.registration_icp(self.source, target, self.max_distance_m, guess,
-                                                                 self.estimation, self.criteria)
-        return time.perf_counter() - start, np.asarray(result.transformation)
+        result = registration.icp(self.source, target, self.max_distance_m, init, self.estimation, criteria)
+        elapsed = time.perf_counter() - start
+        return elapsed, result.transformation.numpy(), int(result.num_iterations)
 
 
 class OpenCvOdometry:
@@ -125,6 +147,7 @@ class OpenCvOdometry:
         matrix = np.array([[camera.fx, 0, camera.cx], [0, camera.fy, camera.cy], [0, 0, 1]], np.float64)
         self.cv2 = cv2
         self.odometry = cv2.rgbd.ICPOdometry_create(matrix, camera.depth_min_m, camera.depth_max_m)
+        self.iteration_caps = [int(n) for n in np.ravel(self.odometry.getIterationCounts())]
 
     def track(self, previous, depth, previous_pose):
         """previous, depth: (grey image, depth in metres, mask) of the two frames."""
@@ -142,25 +165,25 @@ def hand_mask(tracker, shape):
     return mask
 
 
-def allocations(saved, frames, guesses, box, T_model_box):
-    """Allocations per frame of tracking (and of merging), counted in C++; None without the program."""
+def allocations(robot_file, models, saved, frames, guesses, scratch):
+    """Allocations per frame of HandTracker::track with colour (and of HandTracker::merge), counted in C++
+    with the tracker the chain left in models; None without the program."""
+    import amb_core
     if not ALLOCATION_COUNTER.exists():
         print(f"amb bench icp: {ALLOCATION_COUNTER} is not built (GoogleTest missing?)", file=sys.stderr)
         return None, None
-    with tempfile.TemporaryDirectory() as scratch:
-        model_path, frames_path = Path(scratch) / "model.raw", Path(scratch) / "frames.raw"
-        count = len(saved["radii"])
-        model_path.write_bytes(np.int32(count).tobytes() + np.c_[saved["positions"], saved["normals"], saved["radii"]]
-                               .astype(np.float32).tobytes())
-        with open(frames_path, "wb") as out:
-            out.write(np.array([640, 480, len(frames)], np.int32).tobytes())
-            for frame, guess in zip(frames, guesses):
-                out.write(frame.depth_mm.astype(np.uint16).tobytes())
-                out.write((guess @ T_model_box).astype(np.float64).tobytes())
-                out.write(box.half_size_m.astype(np.float64).tobytes())
-                out.write(guess.astype(np.float64).tobytes())
-        counted = json.loads(subprocess.run([str(ALLOCATION_COUNTER), str(model_path), str(frames_path)], check=True,
-                                            capture_output=True, text=True).stdout)
+    model_path, frames_path = Path(scratch) / "cut_model.ply", Path(scratch) / "frames.raw"
+    amb_core.write_surfel_ply(str(model_path), saved["positions"], saved["normals"], saved["radii"].ravel(),
+                              saved["colours"], saved["confirmations"].ravel())
+    with open(frames_path, "wb") as out:
+        height, width = frames[0].depth_mm.shape
+        out.write(np.array([width, height, len(frames)], np.int32).tobytes())
+        for frame, guess in zip(frames, guesses):
+            out.write(np.ascontiguousarray(frame.depth_mm, np.uint16).tobytes())
+            out.write(np.ascontiguousarray(frame.rgb, np.uint8).tobytes())
+            out.write(np.ascontiguousarray(guess, np.float64).tobytes())
+    counted = json.loads(subprocess.run([str(ALLOCATION_COUNTER), str(robot_file), str(models), str(model_path),
+                                         str(frames_path)], check=True, capture_output=True, text=True).stdout)
     return counted["allocations"] / counted["frames"], counted["merge_allocations"] / counted["frames"]
 
 
@@ -172,9 +195,9 @@ def arena_bytes(camera):
     return int(amb_core.HandTracker(k, camera.depth_min_m, camera.depth_max_m, capacity=ARENA_SURFELS).memory_bytes)
 
 
-def chain_model_and_arm_motion(robot_file, seed):
-    """The tracker the chain's hand_model layer left, and the frames of an arm move after it with the true
-    pose of the model in each."""
+def chain_model_and_arm_motion(robot_file, seed, models):
+    """The tracker the chain's hand_model layer left (in the folder models), and the frames of an arm move
+    after it with the true pose of the model in each."""
     import amb_core
     recorded = {}
 
@@ -184,63 +207,88 @@ def chain_model_and_arm_motion(robot_file, seed):
         recorded["frames"] = record_arm_motion(world, behaviour_settings(world.description)["centre"]["joints"][:2])
         recorded["truths"] = [frame.T_cam_hand @ T_hand_model for frame in recorded["frames"]]
 
-    with tempfile.TemporaryDirectory() as folder:
-        run = run_chain(robot_file, seed, False, Path(folder) / "models", ("find_hand", "centre", "hand_model"),
-                        score=record)
+    run = run_chain(robot_file, seed, False, models, ("find_hand", "centre", "hand_model"), score=record)
     if not run.result["ok"]:
         raise SystemExit(f"amb bench icp: {run.result['failed_layer']} failed: {run.result['reason']}")
     return recorded["tracker"], recorded["frames"], recorded["truths"]
+
+
+def sequence_drift(track, start, truths, centroid):
+    """The sequence task: track(k, guess) -> pose for every frame k, the first from start (the true pose of
+    the frame before) and each later one from the pose before; drift_mm and drift_deg at the last frame and
+    the largest drift_mm on the way."""
+    pose, worst = start, 0.0
+    for k in range(len(truths)):
+        pose = track(k, pose)
+        worst = max(worst, pose_error(pose, truths[k], centroid)[0])
+    drift_mm, drift_deg = pose_error(pose, truths[-1], centroid)
+    return {"drift_mm": drift_mm, "drift_deg": drift_deg, "drift_max_mm": worst}
 
 
 def measure(options):
     robot_file = str(options.robot or DEFAULT_ROBOT)
     camera = load_robot_description(robot_file).camera
     open3d, cv2 = import_open3d(), import_opencv_contrib()
-    tracker, frames, truths = chain_model_and_arm_motion(robot_file, options.seed)
-    saved = cut_model(tracker, MODEL_SURFELS, options.seed)
+    with tempfile.TemporaryDirectory() as scratch:
+        models = Path(scratch) / "models"
+        tracker, frames, truths = chain_model_and_arm_motion(robot_file, options.seed, models)
+        saved = cut_model(tracker, MODEL_SURFELS, options.seed)
+        guesses = truths[:-1]
+        frames, truths = frames[1:], truths[1:]  # each frame from the previous frame's true pose
+        per_frame, per_merge = allocations(robot_file, models, saved, frames, guesses, scratch)
     centroid = np.append(saved["positions"].mean(axis=0), 1.0)
-    guesses = truths[:-1]
-    frames, truths = frames[1:], truths[1:]  # each frame from the previous frame's true pose
 
     ours = Ours(tracker, saved)
     o3d_icp = Open3dIcp(open3d, saved, tracker.options["max_distance_m"])
     ocv = OpenCvOdometry(cv2, camera)
     # The peers' inputs, prepared outside their timing: our filtered clouds, and the depth in metres with the
     # mask of the same pixels.
-    clouds, odometry_frames = [], []
+    clouds, odometry_frames, our_iterations = [], [], []
     for frame, guess in zip(frames, guesses):
-        ours.track(frame, guess)
+        our_iterations.append(ours.track(frame, guess)[2])
         clouds.append((tracker.cloud_points.copy(), tracker.cloud_normals.copy()))
         odometry_frames.append((cv2.cvtColor(frame.rgb, cv2.COLOR_RGB2GRAY), frame.depth_mm.astype(np.float32) / 1000,
                                 hand_mask(tracker, frame.depth_mm.shape)))
 
-    runs = {name: [] for name in ("ours", "merge", "open3d", "opencv")}
-    errors = {name: [] for name in ("ours", "open3d", "opencv")}
+    methods = ("ours", "open3d", "open3d_matched", "opencv")
+    runs = {name: [] for name in (*methods, "merge")}
+    errors = {name: [] for name in methods}
+    iterations = {name: [] for name in methods if name != "opencv"}
     for repetition in range(REPETITIONS + 1):  # the first is the warm-up
         times = {name: [] for name in runs}
         for k, (frame, guess, truth) in enumerate(zip(frames, guesses, truths)):
-            elapsed, T = ours.track(frame, guess)
-            times["ours"].append(elapsed)
+            results = {"ours": ours.track(frame, guess)}
             times["merge"].append(ours.merge_time())
-            elapsed_o3d, T_o3d = o3d_icp.track(*clouds[k], guess)
-            times["open3d"].append(elapsed_o3d)
+            results["open3d"] = o3d_icp.track(*clouds[k], guess)
+            results["open3d_matched"] = o3d_icp.track(*clouds[k], guess, max_iteration=our_iterations[k])
             if k > 0:
-                elapsed_cv, T_cv = ocv.track(odometry_frames[k - 1], odometry_frames[k], guess)
-                times["opencv"].append(elapsed_cv)
-            if repetition == 1:
-                errors["ours"].append(pose_error(T, truth, centroid))
-                errors["open3d"].append(pose_error(T_o3d, truth, centroid))
-                if k > 0:
-                    errors["opencv"].append(pose_error(T_cv, truth, centroid))
+                elapsed, T = ocv.track(odometry_frames[k - 1], odometry_frames[k], guess)
+                results["opencv"] = (elapsed, T, None)
+            for name, (elapsed, T, count) in results.items():
+                times[name].append(elapsed)
+                if repetition == 1:
+                    errors[name].append(pose_error(T, truth, centroid))
+                    if count is not None:
+                        iterations[name].append(count)
         if repetition:
             for name, values in times.items():
                 runs[name].append(1000 * float(np.mean(values)))
     median = {name: float(np.median(values)) for name, values in runs.items()}
     mean_error = {name: np.mean(values, axis=0) for name, values in errors.items()}
-    T_model_box = np.linalg.inv(tracker.T_cam_model) @ tracker.box.T_cam_box
-    per_frame, per_merge = allocations(saved, frames, guesses, tracker.box, T_model_box)
+    mean_iterations = {name: float(np.mean(values)) for name, values in iterations.items()}
+
+    # The sequence task (not timed): each method from its own estimate of the frame before.
+    drift = {
+        "ours": sequence_drift(lambda k, pose: ours.track(frames[k], pose)[1], guesses[0], truths, centroid),
+        "open3d": sequence_drift(lambda k, pose: o3d_icp.track(*clouds[k], pose)[1], guesses[0], truths, centroid),
+        # OpenCV starts at the second frame, the first being its model.
+        "opencv": sequence_drift(lambda k, pose: truths[0] if k == 0 else ocv.track(odometry_frames[k - 1],
+                                                                                     odometry_frames[k], pose)[1],
+                                 guesses[0], truths, centroid),
+    }
     metrics = {
         "ms_per_frame": median["ours"],
+        "iterations_per_frame": mean_iterations["ours"],
         "merge_ms": median["merge"],
         "allocations_per_frame": per_frame,
         "allocations_per_merge": per_merge,
@@ -250,15 +298,32 @@ def measure(options):
         "frame_points_mean": float(np.mean([len(c[0]) for c in clouds])),
         "trans_err_mm": float(mean_error["ours"][0]),
         "rot_err_deg": float(mean_error["ours"][1]),
+        **drift["ours"],
+        "stopping_rule": {key: tracker.options[key] for key in
+                          ("converged_rotation_rad", "converged_translation_m", "max_iterations")},
         "open3d_over_ours": median["open3d"] / median["ours"],
+        "open3d_matched_over_ours": median["open3d_matched"] / median["ours"],
         "opencv_over_ours": median["opencv"] / median["ours"],
         "repetitions": REPETITIONS,
     }
+    open3d_common = {"version": open3d.__version__, "threads": 1, "task": "frame to model (our filtered cloud and normals)",
+                     "max_correspondence_distance_m": float(tracker.options["max_distance_m"])}
     peers = {
-        "open3d_point_to_plane": {"ms_per_frame": median["open3d"], "trans_err_mm": float(mean_error["open3d"][0]),
-                                  "rot_err_deg": float(mean_error["open3d"][1]), "version": open3d.__version__,
-                                  "threads": 1},
-        "opencv_icp_odometry": {"ms_per_frame": median["opencv"], "trans_err_mm": float(mean_error["opencv"][0]),
-                                "rot_err_deg": float(mean_error["opencv"][1]), "version": cv2.__version__, "threads": 1},
+        "open3d_point_to_plane": {**open3d_common, "settings": dict(Open3dIcp.DEFAULTS),
+                                  "ms_per_frame": median["open3d"], "iterations_per_frame": mean_iterations["open3d"],
+                                  "trans_err_mm": float(mean_error["open3d"][0]),
+                                  "rot_err_deg": float(mean_error["open3d"][1]), **drift["open3d"]},
+        "open3d_point_to_plane_matched": {**open3d_common, "settings": "as many iterations as ours on each frame",
+                                          "ms_per_frame": median["open3d_matched"],
+                                          "iterations_per_frame": mean_iterations["open3d_matched"],
+                                          "trans_err_mm": float(mean_error["open3d_matched"][0]),
+                                          "rot_err_deg": float(mean_error["open3d_matched"][1])},
+        "opencv_icp_odometry": {"version": cv2.__version__, "threads": 1,
+                                "task": "frame to frame (the previous frame masked to the hand's box, not the model)",
+                                "settings": {"iteration_counts_per_level": ocv.iteration_caps,
+                                             "min_depth_m": camera.depth_min_m, "max_depth_m": camera.depth_max_m},
+                                "iterations_per_frame": None, "iterations_per_frame_at_most": sum(ocv.iteration_caps),
+                                "ms_per_frame": median["opencv"], "trans_err_mm": float(mean_error["opencv"][0]),
+                                "rot_err_deg": float(mean_error["opencv"][1]), **drift["opencv"]},
     }
     return {"metrics": metrics, "peers": peers}

@@ -9,6 +9,8 @@ FRAMES frames after a warm-up, all in one process on one machine.
 import statistics
 import time
 
+import mujoco
+
 from amb_harness.robot_description import load_robot_description
 from amb_harness.sim import SceneOptions, SimWorld
 
@@ -40,7 +42,8 @@ def measure(options):
                  (("capture", capture), ("truth", capture_with_truth), ("render", render_only))}
     return {"metrics": {"frames_per_s": rates["capture"], "frames_with_truth_per_s": rates["truth"],
                         "capture_vs_render_only": rates["capture"] / rates["render"]},
-            "peers": {"mujoco_render_only": {"frames_per_s": rates["render"]}}}
+            "peers": {"mujoco_render_only": {"frames_per_s": rates["render"], "version": mujoco.__version__,
+                                             "threads": 1, "settings": "offscreen colour and depth render, 640x480"}}}
 
 
 def frames_per_second(step):
