@@ -1,4 +1,4 @@
-// CanBus over a socketpair (the test transport) and SocketCAN where the kernel has it; candump logs.
+// CanBus over a socketpair (the test transport) and over SocketCAN's vcan0 where the kernel has it; candump logs.
 #include <gtest/gtest.h>
 
 #include <linux/can/error.h>
@@ -17,14 +17,34 @@ using amb::host::can::CanBus;
 using amb::host::can::CanFrame;
 using amb::host::can::ReadResult;
 
-TEST(CanBus, SocketPairCarriesFramesBothWays) {
+// The same scenarios over a socketpair and over SocketCAN's vcan0 where the kernel has it (two sockets on
+// one interface each see what the other writes).
+class CanBusTransports : public ::testing::TestWithParam<const char *> {
+protected:
+    void SetUp() override {
+        if (std::string(GetParam()) == "socketpair") {
+            ASSERT_TRUE(CanBus::socket_pair(a, b).is_ok());
+            return;
+        }
+        const amb::host::Status s = CanBus::open_socketcan(GetParam(), a);
+        if (s.code() == amb::host::Status::Code::not_found) GTEST_SKIP() << "needs a real CAN socket: " << s.message();
+        ASSERT_TRUE(s.is_ok()) << s.message();
+        ASSERT_TRUE(CanBus::open_socketcan(GetParam(), b).is_ok());
+        EXPECT_TRUE(a.is_socketcan());
+    }
+    // The next frame b (or a) reads, waiting for it as a real bus needs.
+    static ReadResult next(CanBus &bus, CanFrame &got) {
+        bus.wait_readable(0.2);
+        return bus.read(got);
+    }
     CanBus a, b;
-    ASSERT_TRUE(CanBus::socket_pair(a, b).is_ok());
+};
+
+TEST_P(CanBusTransports, CarryFramesBothWays) {
     CanFrame sent = amb::host::can::make_frame(0x601, {0x40, 0x41, 0x60, 0x00, 0, 0, 0, 0});
     ASSERT_TRUE(a.write(sent).is_ok());
     CanFrame got;
-    EXPECT_TRUE(b.wait_readable(0.1));
-    ASSERT_EQ(b.read(got), ReadResult::frame);
+    ASSERT_EQ(next(b, got), ReadResult::frame);
     EXPECT_EQ(got.id, 0x601u);
     EXPECT_EQ(got.len, 8);
     EXPECT_EQ(got.data, sent.data);
@@ -33,27 +53,28 @@ TEST(CanBus, SocketPairCarriesFramesBothWays) {
     CanFrame extended;
     extended.id = 0x1ABCDEF0, extended.extended = true, extended.rtr = true;
     ASSERT_TRUE(b.write(extended).is_ok());
-    ASSERT_EQ(a.read(got), ReadResult::frame);
+    ASSERT_EQ(next(a, got), ReadResult::frame);
     EXPECT_TRUE(got.extended);
     EXPECT_TRUE(got.rtr);
     EXPECT_EQ(got.id, 0x1ABCDEF0u);
 }
 
-TEST(CanBus, FiltersPassOnlyMatchingIdentifiers) {
-    CanBus a, b;
-    ASSERT_TRUE(CanBus::socket_pair(a, b).is_ok());
+TEST_P(CanBusTransports, FiltersPassOnlyMatchingIdentifiers) {
     const amb::host::can::CanFilter only_node_1[] = {{0x581, 0x7FF}, {0x181, 0x7FF}};
     ASSERT_TRUE(b.set_filters(only_node_1, 2).is_ok());
     for (std::uint32_t id : {0x582u, 0x581u, 0x182u, 0x181u}) ASSERT_TRUE(a.write(amb::host::can::make_frame(id, {1})).is_ok());
     CanFrame got;
-    ASSERT_EQ(b.read(got), ReadResult::frame);
+    ASSERT_EQ(next(b, got), ReadResult::frame);
     EXPECT_EQ(got.id, 0x581u);
-    ASSERT_EQ(b.read(got), ReadResult::frame);
+    ASSERT_EQ(next(b, got), ReadResult::frame);
     EXPECT_EQ(got.id, 0x181u);
-    EXPECT_EQ(b.read(got), ReadResult::empty);
+    EXPECT_EQ(next(b, got), ReadResult::empty);
     const amb::host::can::CanFilter too_many[CanBus::max_filters + 1] = {};
     EXPECT_EQ(b.set_filters(too_many, CanBus::max_filters + 1).code(), amb::host::Status::Code::invalid_argument);
 }
+
+INSTANTIATE_TEST_SUITE_P(SocketPairAndVcan, CanBusTransports, ::testing::Values("socketpair", "vcan0"),
+                         [](const ::testing::TestParamInfo<const char *> &info) { return std::string(info.param); });
 
 TEST(CanBus, ErrorFramesArriveOnlyWhenAskedFor) {
     CanBus a, b;
@@ -102,16 +123,6 @@ TEST(CanBus, ClosedPeerIsReported) {
     a = CanBus();
     CanFrame got;
     EXPECT_EQ(b.read(got), ReadResult::closed);
-}
-
-TEST(CanBus, SocketCanWhereTheKernelHasIt) {
-    CanBus bus;
-    const amb::host::Status s = CanBus::open_socketcan("vcan0", bus);
-    if (s.code() == amb::host::Status::Code::not_found)
-        GTEST_SKIP() << "needs a real CAN socket: " << s.message();
-    ASSERT_TRUE(s.is_ok()) << s.message();
-    EXPECT_TRUE(bus.is_socketcan());
-    ASSERT_TRUE(bus.write(amb::host::can::make_frame(0x080, {})).is_ok());
 }
 
 TEST(CandumpLog, FormatsAndParsesEveryKindOfFrame) {

@@ -47,7 +47,7 @@ def test_a_ci_run_fails_when_amb_core_is_missing(tmp_path):
 
 
 def test_ci_allows_only_skips_for_the_kernel_and_the_shared_data():
-    allowed = [Skip("CanBus.SocketCanWhereTheKernelHasIt", "needs a real CAN socket: this kernel has no AF_CAN"),
+    allowed = [Skip("SocketPairAndVcan/CanBusTransports.CarryFramesBothWays/vcan0", "needs a real CAN socket: this kernel has no AF_CAN"),
                Skip("test_devices::test_real_socketcan", "the kernel here has no vcan0 (ip link add vcan0 type vcan)"),
                Skip("test_bunny", "the shared real data folder /data is absent; these tests need it")]
     refused = [Skip("test_openni2", "the build has no OpenNI2 fixture driver or openni2_probe"),
