@@ -5,6 +5,10 @@
 - python_canopen_interop: python-canopen's master drives our simulated EPOS through the CiA 402 state
   machine to a profile position move, and our master configures and drives a python-canopen LocalNode
   (SDO expedited and segmented, PDOs on SYNC), both over a socketpair.
+- service_decoding: for NMT, SYNC, EMCY, heartbeat, boot-up and PDO frames (which the real capture does
+  not hold), [frames our decoder and python-canopen read alike, frames] over a session of our master with
+  the simulated EPOS nodes (evals/canopen_services.py); service_decoding_match: every one alike, every
+  service present.
 - fault_cases_safe / fault_cases_total and limit_violations: the fault and property tests of the C++
   suite (EposFaults.*, EposProperty.*) run and read back from GoogleTest's JSON report; a case is safe
   when it ran to its end and passed (a skipped one is not).
@@ -20,6 +24,7 @@ import threading
 import time
 from pathlib import Path
 
+from amb_harness.evals import canopen_services
 from amb_harness.paths import BUILD, SHARED_DATA
 
 DESCRIPTION = "CANopen decoding of a real EPOS capture, python-canopen interop, fault cases, limit violations"
@@ -70,7 +75,8 @@ def decode_with_amb_host(capture=CAPTURE):
     for line in lines[1:]:
         row = dict(zip(header, line.split("\t")))
         frame = {"frame": int(row["frame"]), "cob_id": int(row["cob_id"], 16), "type": row["type"],
-                 "node": int(row["node"]), "command": row["command"], "data": row["data"]}
+                 "node": int(row["node"]), "command": row["command"], "data": row["data"],
+                 "description": row["description"]}
         if row["index"]:
             frame["index"], frame["sub"] = int(row["index"], 16), int(row["sub"], 16)
         frames.append(frame)
@@ -312,6 +318,17 @@ def run_fault_tests():
     return safe, len(faults), violations
 
 
+def service_decoding(canopen):
+    """{service: [read alike, frames]} of our decoder against python-canopen over the simulated session."""
+    with tempfile.TemporaryDirectory() as folder:
+        log = canopen_services.session_log(Path(folder) / "session.log")
+        decoded = decode_with_amb_host(log)
+        frames = canopen_services.read_candump(log)
+    nodes = sorted({f["node"] for f in decoded if f["node"]})
+    theirs = canopen_services.python_canopen_per_frame(canopen, frames, nodes, epos_object_dictionary)
+    return canopen_services.compare_services(canopen_services.ours_per_frame(decoded), theirs)[0]
+
+
 def measure(options):
     import canopen
 
@@ -319,12 +336,15 @@ def measure(options):
     drives = python_canopen_drives_simulated_epos(canopen)
     driven = our_master_drives_local_node(canopen)
     safe, total, violations = run_fault_tests()
+    decoding = service_decoding(canopen)
     metrics = {
         "wireshark_match": matched,
         "wireshark_frames": len(parse_wireshark()),
         "python_canopen_interop": bool(drives["ok"] and driven["ok"]),
         "python_canopen_master_drives_sim_epos": bool(drives["ok"]),
         "our_master_drives_python_canopen_node": bool(driven["ok"]),
+        "service_decoding": decoding,
+        "service_decoding_match": all(alike == frames > 0 for alike, frames in decoding.values()),
         "fault_cases_safe": safe,
         "fault_cases_total": total,
         "limit_violations": violations,

@@ -17,3 +17,8 @@ test('firmware_host', firmware_host_tests, protocol: 'gtest', timeout: 300)
 bench_canopen_cycle = executable('bench_canopen_cycle', 'bench_canopen_cycle.cpp',
   cpp_args: ['-DAMB_SOURCE_ROOT="' + meson.project_source_root() + '"'],
   dependencies: [firmware_host_dep, gtest_dep, allocation_counter_dep])
+
+# amb eval canopen and its tests run this: a session's every frame as a candump log.
+canopen_session_log = executable('canopen_session_log', 'canopen_session_log.cpp',
+  cpp_args: ['-DAMB_SOURCE_ROOT="' + meson.project_source_root() + '"'],
+  dependencies: [firmware_host_dep, gtest_dep])

@@ -67,3 +67,25 @@ def test_a_fault_case_counts_as_safe_only_when_it_ran_and_passed(build_dir, tmp_
     assert canopen_eval.ran_and_passed(cases["FollowingErrorHalts"])
     failed = dict(cases["FollowingErrorHalts"], failures=[{"failure": "expected halt"}])
     assert not canopen_eval.ran_and_passed(failed)
+
+
+def test_every_service_beside_sdo_is_decoded_as_python_canopen_reads_it(build_dir, python_canopen, tmp_path):
+    from amb_harness.evals import canopen_services
+    log = canopen_services.session_log(tmp_path / "session.log")
+    decoded = canopen_eval.decode_with_amb_host(log)
+    ours = canopen_services.ours_per_frame(decoded)
+    nodes = sorted({f["node"] for f in decoded if f["node"]})
+    theirs = canopen_services.python_canopen_per_frame(python_canopen, canopen_services.read_candump(log), nodes,
+                                                       canopen_eval.epos_object_dictionary)
+    counts, differences = canopen_services.compare_services(ours, theirs)
+    assert differences == []
+    for service, (alike, frames) in counts.items():
+        assert frames > 0, f"the session has no {service} frame"
+        assert alike == frames, service
+    # A reading that differs is caught: the first PDO called the next PDO number, an EMCY's register changed.
+    pdo = next(i for i, r in enumerate(ours) if r and r[0] == "PDO (tx)")
+    emcy = next(i for i, r in enumerate(ours) if r and r[0] == "EMCY")
+    wrong = list(ours)
+    wrong[pdo] = ("PDO (tx)", ours[pdo][1], ours[pdo][2] + 1)
+    wrong[emcy] = ("EMCY", ours[emcy][1], (ours[emcy][2][0], ours[emcy][2][1] ^ 1))
+    assert [d[0] for d in canopen_services.compare_services(wrong, theirs)[1]] == sorted([pdo, emcy])
