@@ -172,6 +172,7 @@ public:
         d["hinges_scored"] = v.hinges_scored;
         d["fits"] = v.fits;
         d["states"] = states;
+        d["state_frames"] = v.state_frames;
         d["effort_n"] = exploration_->haptic().smoothed();
         d["baseline_n"] = exploration_->haptic().smoothed_baseline();
         return d;
@@ -282,6 +283,7 @@ void bind_box_exploration(::py::module_ &m) {
         .def_property_readonly("last_fit", &PyHingeExploration::last_fit)
         .def("finish", &PyHingeExploration::finish,
              "{kind: absent | present | moved, hinge, lowest_fit, worst_excess_n, frames, hinges_scored, fits, states, "
+             "state_frames (the motion's frame of each state), "
              "effort_n, baseline_n}");
 }
 

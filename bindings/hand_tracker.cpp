@@ -82,6 +82,9 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
     d["coarse_stride"] = c.icp.coarse_stride;
     d["fine_max_distance_m"] = c.icp.fine_max_distance_m;
     d["max_distance_m"] = c.icp.max_distance_m;
+    d["max_iterations"] = c.icp.max_iterations;
+    d["converged_rotation_rad"] = c.icp.converged_rotation_rad;
+    d["converged_translation_m"] = c.icp.converged_translation_m;
     d["max_normal_angle_deg"] = c.icp.max_normal_angle_rad * 180.0 / M_PI;
     d["rect_padding_px"] = c.rect_padding_px;
     d["near_quantile"] = c.near_quantile;

@@ -43,12 +43,10 @@ if gtest_dep.found()
     dependencies: [host_behaviours_dep, libcore_dep, gtest_dep])
   test('hand_model_behaviours', hand_behaviour_tests, protocol: 'gtest', timeout: 300)
 
-  # Run by amb bench icp: counts the allocations of tracking and merging the bench's frames.
-  executable('libcore_icp_allocations',
-    'cpp/libcore/cloud/synthetic_depth.cpp',
-    'cpp/libcore/icp/icp_allocations.cpp',
-    include_directories: include_directories('cpp/libcore/cloud'),
-    dependencies: [libcore_dep, host_behaviours_dep, allocation_counter_dep])
+  # Run by amb bench icp: counts the allocations of HandTracker's tracking and merging on the bench's frames.
+  executable('hand_tracker_allocations',
+    'cpp/behaviours/hand_tracker_allocations.cpp',
+    dependencies: [host_chain_dep, host_behaviours_dep, host_models_dep, libcore_dep, allocation_counter_dep])
 
   # Sec. 4.2.4: screws, joint axes from sweeps, the zero-reference chain, DH and inverse kinematics.
   kinematics_tests = executable('libcore_kinematics_tests',

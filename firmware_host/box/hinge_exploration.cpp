@@ -87,6 +87,7 @@ Status HingeExploration::finish(HingeVerdict &out) {
     out.frames = static_cast<int>(fits_.size());
     out.fits = fits_;
     out.states = states_;
+    for (std::size_t i = 0; i < states_.size(); ++i) out.state_frames.push_back(static_cast<int>(i));
     out.lowest_fit = lowest_smoothed_fit();
     if (haptic_.failed()) {
         out.kind = HingeVerdict::Kind::absent;
@@ -107,6 +108,9 @@ Status HingeExploration::finish(HingeVerdict &out) {
     out.second = refined.second;
     out.hinges_scored = refined.hinges_scored;
     out.states = scorer.states();
+    // The scorer tracks the recorded frames: every record_every-th from the first.
+    out.state_frames.clear();
+    for (std::size_t i = 0; i < out.states.size(); ++i) out.state_frames.push_back(static_cast<int>(i) * settings_.record_every);
     out.kind = (refined.first == tested_.first && refined.second == tested_.second) ? HingeVerdict::Kind::present
                                                                                     : HingeVerdict::Kind::moved;
     return Status::ok();

@@ -48,6 +48,7 @@ struct HingeVerdict {
     int hinges_scored = 0;         // by Eq. 6.15's search
     std::vector<double> fits;      // boxfit of every frame
     std::vector<amb_box_state> states;  // tracked (for a moved hinge: tracked again with it)
+    std::vector<int> state_frames;      // the frame of the motion each state is of (0: the first on_frame)
 };
 
 class HingeExploration {

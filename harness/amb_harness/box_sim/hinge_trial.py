@@ -179,7 +179,8 @@ class BoxSession:
         result.baseline_n = list(verdict["baseline_n"])
         result.hinges_scored = verdict["hinges_scored"]
         result.tracked = [(s["T_cam_box"], float(s["hinge_angles"][0])) for s in verdict["states"]]
-        result.truth = truths[:len(result.tracked)]
+        # Each state is of one frame of the motion (a refined hinge's of every record_every-th only).
+        result.truth = [truths[k] for k in verdict["state_frames"]]
         result.first_prepared = prepared
         return result
 

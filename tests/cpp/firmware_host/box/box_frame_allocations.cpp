@@ -1,11 +1,13 @@
 // box_frame_allocations: counts the heap allocations per frame of the box tracker's loop for `amb bench box`:
-// the frame preparation (OpenCV: smoothing, Sobel, Canny, hue-saturation) and libcore's planar tracking, each
-// counted on its own over recorded colour frames.
+// the frame preparation (OpenCV: smoothing, Sobel, Canny, hue-saturation) and libcore's tracking, planar and
+// full, each counted on its own over recorded colour frames.
 //
 //     box_frame_allocations SCENE
 // SCENE is a text file: "width height fx fy cx cy", the edge-point count and one "x y" per edge point, the
-// hinge "first second", T_cam_box (16 numbers, row-major) and the hinge angle of the first frame, then the
-// path of a raw file of R G B frames (width * height * 3 bytes each) and their count. Prints one JSON object.
+// hinge "first second", T_cam_box (16 numbers, row-major) and the hinge angle of the first frame, the path
+// of a raw file of R G B frames (width * height * 3 bytes each) and their count, then the planar and the full
+// step's options, each "mode planar_hinge max_translation_m max_rotation_rad max_hinge_change_rad
+// max_evaluations" (amb_box_track_options). Prints one JSON object.
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -34,6 +36,10 @@ int main(int argc, char **argv) {
     scene >> hinge[0] >> hinge[1];
     for (double &v : state.T_cam_box) scene >> v;
     scene >> state.hinge_angles_rad[0] >> frames_path >> frame_count;
+    amb_box_track_options steps[2]{};  // planar, full
+    for (amb_box_track_options &o : steps)
+        scene >> o.mode >> o.planar_hinge >> o.max_translation_m >> o.max_rotation_rad >> o.max_hinge_change_rad >>
+            o.max_evaluations;
     if (!scene) {
         std::fprintf(stderr, "%s: the scene file is incomplete\n", argv[1]);
         return 2;
@@ -62,21 +68,24 @@ int main(int argc, char **argv) {
     preparer.prepare(frames.data(), 3 * camera.width);
     amb_box_frame frame = preparer.frame();
     amb_box_tracker_learn_colour(tracker.handle, model.handle, &frame, &state);
-    const amb_box_track_options planar{AMB_BOX_TRACK_PLANAR, 0, 0.004, 0.03, 0.12, 300};
-    std::size_t prepare_allocations = 0, track_allocations = 0;
-    for (int i = 0; i < frame_count; ++i) {
-        {
+    std::size_t prepare_allocations = 0, track_allocations[2] = {0, 0};
+    for (int step = 0; step < 2; ++step) {
+        amb_box_state tracked = state;
+        for (int i = 0; i < frame_count; ++i) {
+            {
+                amb::test::CountAllocations scope;
+                preparer.prepare(frames.data() + frame_bytes * i, 3 * camera.width);
+                if (step == 0) prepare_allocations += scope.count();
+            }
+            frame = preparer.frame();
+            amb_box_track_result result{};
             amb::test::CountAllocations scope;
-            preparer.prepare(frames.data() + frame_bytes * i, 3 * camera.width);
-            prepare_allocations += scope.count();
+            amb_box_tracker_track(tracker.handle, model.handle, &frame, &tracked, &steps[step], &result);
+            track_allocations[step] += scope.count();
         }
-        frame = preparer.frame();
-        amb_box_track_result result{};
-        amb::test::CountAllocations scope;
-        amb_box_tracker_track(tracker.handle, model.handle, &frame, &state, &planar, &result);
-        track_allocations += scope.count();
     }
-    std::printf("{\"frames\": %d, \"prepare_allocations\": %zu, \"track_allocations\": %zu}\n", frame_count,
-                prepare_allocations, track_allocations);
+    std::printf("{\"frames\": %d, \"prepare_allocations\": %zu, \"track_allocations\": %zu, "
+                "\"full_track_allocations\": %zu}\n",
+                frame_count, prepare_allocations, track_allocations[0], track_allocations[1]);
     return 0;
 }

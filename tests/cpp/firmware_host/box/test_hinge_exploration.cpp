@@ -38,10 +38,11 @@ struct Rig {
         const amb_box_state flat = state_of(bend.pose, 0.0);
         amb_box_tracker_learn_colour(tracker, model, &f, &flat);
     }
-    std::unique_ptr<host::HingeExploration> exploration(double zeta_v, bool always_refine = false) {
+    std::unique_ptr<host::HingeExploration> exploration(double zeta_v, bool always_refine = false, int record_every = 1) {
         host::ExplorationSettings s;
         s.zeta_v = zeta_v;
         s.always_refine = always_refine;
+        s.record_every = record_every;
         s.planar.max_evaluations = 300;
         std::unique_ptr<host::HingeExploration> e;
         EXPECT_TRUE(host::HingeExploration::make(model, tracker, 640, 480, std::vector<double>(300, 1.0), s, e));
@@ -95,8 +96,23 @@ TEST(HingeExploration, AMisplacedHingeIsMovedBackByEquation615) {
     EXPECT_LE(std::abs(verdict.second - k), 1);
     EXPECT_GT(verdict.hinges_scored, 8);
     EXPECT_EQ(verdict.states.size(), 12u);
+    EXPECT_EQ(verdict.state_frames, std::vector<int>({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}));
     std::printf("refined (%d, %d) -> (%d, %d), truth (%d, %d), %d hinges tracked\n", j + 3, k - 3, verdict.first,
                 verdict.second, j, k, verdict.hinges_scored);
+}
+
+TEST(HingeExploration, ARefinedHingesStatesSayWhichFramesTheyAreOf) {
+    // Eq. 6.15 over every 2nd frame: the states tracked again are of frames 0, 2, 4 ..., each following that
+    // frame's true angle (paired with frames 0, 1, 2 ... they would lag by up to 14 degrees).
+    Rig rig;
+    const int j = rig.box.hinge[0], k = rig.box.hinge[1];
+    auto e = rig.exploration(0.45, true, 2);
+    const host::HingeVerdict verdict = rig.run(*e, j + 3, k - 3, 0.0);
+    ASSERT_EQ(verdict.state_frames, std::vector<int>({0, 2, 4, 6, 8, 10}));
+    ASSERT_EQ(verdict.states.size(), verdict.state_frames.size());
+    for (std::size_t i = 0; i < verdict.states.size(); ++i)
+        EXPECT_NEAR(verdict.states[i].hinge_angles_rad[0], rig.bend.angles[verdict.state_frames[i]], 1.5 * M_PI / 180.0)
+            << "state " << i;
 }
 
 TEST(HingeExploration, AFitBelowZetaVSearchesAndKeepsTheRightHinge) {
