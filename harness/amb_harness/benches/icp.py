@@ -15,10 +15,11 @@ Two tasks, each method on the same frames:
   before, never re-seeded; drift_mm and drift_deg are the errors at the last frame, drift_max_mm the worst.
 
 Peers, one thread each:
-- Open3D's ICP (open3d.t.pipelines.registration.icp), point-to-plane, from the model's points to the frame's
-  filtered cloud with our normals: the same input and the same frame-to-model task as our ICP, its time the
-  registration alone. At its own defaults (relative fitness and RMSE 1e-6, at most 30 iterations), and
-  matched: exactly as many iterations as ours took on each frame (relative criteria 0).
+- Open3D's registration_icp, point-to-plane, from the model's points to the frame's filtered cloud with our
+  normals: the same input and the same frame-to-model task as our ICP, its time the registration alone. At
+  its own defaults (relative fitness and RMSE 1e-6, at most 30 iterations), and matched: exactly as many
+  iterations as ours took on each frame (relative criteria 0). It does not report its iterations; they are
+  found by rerunning it with fewer (untimed).
 - OpenCV's rgbd ICP odometry (contrib): a different task, frame to frame on the depth images masked to the
   hand's box (its own pyramid and normals included, as it computes them); the previous frame stands for the
   model. It does not report the iterations it ran, only its caps per pyramid level.
@@ -116,30 +117,53 @@ class Ours:
 
 
 class Open3dIcp:
-    """Open3D's point-to-plane ICP from the model's points; max_iteration None: its default criteria, else
-    that many iterations exactly (relative criteria 0)."""
+    """Open3D's point-to-plane ICP from the model's points (its legacy pipeline: its tensor pipeline takes
+    seconds per frame on one thread); max_iteration None: its default criteria, else that many iterations
+    exactly (relative criteria 0)."""
 
     DEFAULTS = {"relative_fitness": 1e-6, "relative_rmse": 1e-6, "max_iteration": 30}
 
     def __init__(self, open3d, saved, max_distance_m):
         self.o3d = open3d
-        self.source = open3d.t.geometry.PointCloud(open3d.core.Tensor(saved["positions"].astype(np.float64)))
+        self.source = open3d.geometry.PointCloud(open3d.utility.Vector3dVector(saved["positions"].astype(np.float64)))
         self.max_distance_m = max_distance_m
-        self.estimation = open3d.t.pipelines.registration.TransformationEstimationPointToPlane()
+        self.estimation = open3d.pipelines.registration.TransformationEstimationPointToPlane()
+
+    def criteria(self, max_iteration=None):
+        registration = self.o3d.pipelines.registration
+        if max_iteration is None:
+            return registration.ICPConvergenceCriteria(**self.DEFAULTS)
+        return registration.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0, max_iteration=max_iteration)
+
+    def target(self, cloud_points, cloud_normals):
+        target = self.o3d.geometry.PointCloud(self.o3d.utility.Vector3dVector(cloud_points.astype(np.float64)))
+        target.normals = self.o3d.utility.Vector3dVector(cloud_normals.astype(np.float64))
+        return target
+
+    def align(self, target, guess, criteria):
+        return np.asarray(self.o3d.pipelines.registration.registration_icp(
+            self.source, target, self.max_distance_m, guess, self.estimation, criteria).transformation)
 
     def track(self, cloud_points, cloud_normals, guess, max_iteration=None):
-        """(seconds, pose, iterations) of aligning the model with a frame's cloud from guess."""
-        registration = self.o3d.t.pipelines.registration
-        criteria = (registration.ICPConvergenceCriteria(**self.DEFAULTS) if max_iteration is None else
-                    registration.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0,
-                                                        max_iteration=max_iteration))
-        target = self.o3d.t.geometry.PointCloud(self.o3d.core.Tensor(cloud_points.astype(np.float64)))
-        target.point.normals = self.o3d.core.Tensor(cloud_normals.astype(np.float64))
-        init = self.o3d.core.Tensor(np.ascontiguousarray(guess, np.float64))
+        """(seconds, pose) of aligning the model with a frame's cloud from guess."""
+        target = self.target(cloud_points, cloud_normals)
+        criteria = self.criteria(max_iteration)
         start = time.perf_counter()
-        result = registration.icp(self.source, target, self.max_distance_m, init, self.estimation, criteria)
-        elapsed = time.perf_counter() - start
-        return elapsed, result.transformation.numpy(), int(result.num_iterations)
+        pose = self.align(target, guess, criteria)
+        return time.perf_counter() - start, pose
+
+    def iterations(self, cloud_points, cloud_normals, guess, max_iteration=None):
+        """The iterations the run of track() made (its legacy pipeline does not report them): the fewest after
+        which a run stopped there ends where the whole run ends."""
+        target = self.target(cloud_points, cloud_normals)
+        full = self.align(target, guess, self.criteria(max_iteration))
+        cap = max_iteration or self.DEFAULTS["max_iteration"]
+        for count in range(1, cap):
+            if np.array_equal(self.align(target, guess, self.criteria(count) if max_iteration else
+                                         self.o3d.pipelines.registration.ICPConvergenceCriteria(
+                                             **dict(self.DEFAULTS, max_iteration=count))), full):
+                return count
+        return cap
 
 
 class OpenCvOdometry:
@@ -259,8 +283,10 @@ def measure(options):
         for k, (frame, guess, truth) in enumerate(zip(frames, guesses, truths)):
             results = {"ours": ours.track(frame, guess)}
             times["merge"].append(ours.merge_time())
-            results["open3d"] = o3d_icp.track(*clouds[k], guess)
-            results["open3d_matched"] = o3d_icp.track(*clouds[k], guess, max_iteration=our_iterations[k])
+            results["open3d"] = (*o3d_icp.track(*clouds[k], guess),
+                                 o3d_icp.iterations(*clouds[k], guess) if repetition == 1 else None)
+            results["open3d_matched"] = (*o3d_icp.track(*clouds[k], guess, max_iteration=our_iterations[k]),
+                                         o3d_icp.iterations(*clouds[k], guess, our_iterations[k]) if repetition == 1 else None)
             if k > 0:
                 elapsed, T = ocv.track(odometry_frames[k - 1], odometry_frames[k], guess)
                 results["opencv"] = (elapsed, T, None)
