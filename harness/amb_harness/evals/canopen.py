@@ -349,4 +349,5 @@ def measure(options):
         "fault_cases_total": total,
         "limit_violations": violations,
     }
-    return {"metrics": metrics, "peers": {"wireshark": {"frames": len(parse_wireshark())}}}
+    return {"metrics": metrics, "peers": {"wireshark": {"frames": len(parse_wireshark())},
+                                          "python_canopen": {"version": canopen.__version__}}}
