@@ -1,6 +1,8 @@
 // can_command.cpp: amb-host can ...: decode a capture, serve simulated EPOS nodes on a socket, probe a
 // CANopen node with the master's services (SDO both kinds, PDO set-up, SYNC, NMT).
 #include <algorithm>
+#include <cerrno>
+#include <climits>
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +25,7 @@
 #include "commands.hpp"
 #include "epos/frame_outbox.hpp"
 #include "epos/simulated_epos.hpp"
+#include "inherited_socket.hpp"
 
 namespace amb::host::app {
 namespace {
@@ -67,8 +70,9 @@ int decode(const std::string &path) {
 
 bool parse_int(const char *text, int &value) {
     char *end = nullptr;
+    errno = 0;
     const long v = std::strtol(text, &end, 0);
-    if (!text[0] || *end) return false;
+    if (!text[0] || *end || errno || v < INT_MIN || v > INT_MAX) return false;
     value = static_cast<int>(v);
     return true;
 }
@@ -104,7 +108,10 @@ int sim_epos(int fd, const std::string &robot_path, const std::vector<int> &want
         for (;;) {
             const can::ReadResult r = bus.read(frame);
             if (r == can::ReadResult::closed) return exit_ok;
-            if (r == can::ReadResult::empty || r == can::ReadResult::failed) break;
+            if (r == can::ReadResult::failed)
+                return std::fprintf(stderr, "amb-host can sim-epos: reading the socket failed: %s\n",
+                                    std::strerror(bus.last_errno())), exit_failure;
+            if (r == can::ReadResult::empty) break;
             if (r == can::ReadResult::frame)
                 for (epos::SimulatedEpos &n : nodes) n.on_frame(frame, now, outbox);
         }
@@ -220,13 +227,13 @@ int run_can(int argc, char **argv) {
         return std::fputs(usage, stdout), exit_ok;
     if (argc == 3 && !std::strcmp(argv[1], "decode")) return decode(argv[2]);
     if (argc >= 2 && (!std::strcmp(argv[1], "sim-epos") || !std::strcmp(argv[1], "probe"))) {
-        int fd = -1, node = -1;
-        std::string robot;
+        int node = -1;
+        std::string robot, fd_text;
         std::vector<int> nodes;
         for (int i = 2; i + 1 < argc; i += 2) {
             const std::string option = argv[i];
             int value = 0;
-            if (option == "--fd" && parse_int(argv[i + 1], value)) fd = value;
+            if (option == "--fd") fd_text = argv[i + 1];
             else if (option == "--node" && parse_int(argv[i + 1], value)) node = value;
             else if (option == "--robot") robot = argv[i + 1];
             else if (option == "--nodes") {
@@ -237,10 +244,14 @@ int run_can(int argc, char **argv) {
                 return exit_usage;
             }
         }
-        if (argc % 2 != 0 || fd < 0) return std::fputs(usage, stderr), exit_usage;
-        if (!std::strcmp(argv[1], "sim-epos")) return sim_epos(fd, robot, nodes);
-        if (node < 1 || node > 127) return std::fprintf(stderr, "amb-host can probe: --node must be 1..127\n%s", usage), exit_usage;
-        return probe(fd, node);
+        const bool serve = !std::strcmp(argv[1], "sim-epos");
+        if (argc % 2 != 0 || fd_text.empty()) return std::fputs(usage, stderr), exit_usage;
+        if (!serve && (node < 1 || node > 127))
+            return std::fprintf(stderr, "amb-host can probe: --node must be 1..127\n%s", usage), exit_usage;
+        int fd = -1;
+        if (const Status s = inherited_socket("--fd " + fd_text, fd_text, fd); !s)
+            return std::fprintf(stderr, "amb-host can %s: %s\n", argv[1], s.message().c_str()), exit_usage;
+        return serve ? sim_epos(fd, robot, nodes) : probe(fd, node);
     }
     std::fputs(usage, stderr);
     return exit_usage;

@@ -2,6 +2,7 @@
 amb_host = executable('amb-host',
   'main.cpp',
   'can_command.cpp',
+  'inherited_socket.cpp',
   'config_command.cpp',
   host_app_sources,
   openni2_enabled ? ['run_command.cpp', 'served_camera.cpp'] : [],

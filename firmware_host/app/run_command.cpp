@@ -7,10 +7,7 @@
 // standard error, one line per step and one a second while frames come. SIGINT or SIGTERM stops the running layer at its next frame, quick-
 // stops every joint, and keeps what the finished layers wrote. Exit codes: 0 the chain finished, 1 it
 // did not (the reason is printed), 2 a usage error.
-#include <sys/socket.h>
-#include <sys/stat.h>
 
-#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -27,6 +24,7 @@
 #include "commands.hpp"
 #include "epos/epos_robot.hpp"
 #include "openni2_camera.hpp"
+#include "inherited_socket.hpp"
 #include "served_camera.hpp"
 
 namespace amb::host::app {
@@ -80,21 +78,9 @@ bool setting_toml(const std::string &setting, std::string &toml) {
 
 // "fd:N" of an option: an inherited, open SOCK_SEQPACKET socket.
 Status inherited_socket(const char *option, const std::string &value, int &fd) {
-    char *end = nullptr;
-    errno = 0;
-    const long n = value.rfind("fd:", 0) == 0 ? std::strtol(value.c_str() + 3, &end, 10) : -1;
-    if (n < 0 || !end || *end || end == value.c_str() + 3 || errno || n > 65535)
-        return Status::error(Status::Code::invalid_argument, std::string(option) + " " + value +
-                                                                 ": fd:N needs a file descriptor number");
-    struct stat info {};
-    int type = 0;
-    socklen_t length = sizeof type;
-    if (::fstat(static_cast<int>(n), &info) != 0 || !S_ISSOCK(info.st_mode) ||
-        ::getsockopt(static_cast<int>(n), SOL_SOCKET, SO_TYPE, &type, &length) != 0 || type != SOCK_SEQPACKET)
-        return Status::error(Status::Code::invalid_argument,
-                             std::string(option) + " " + value + ": not an open SOCK_SEQPACKET socket");
-    fd = static_cast<int>(n);
-    return Status::ok();
+    const std::string what = std::string(option) + " " + value;
+    if (value.rfind("fd:", 0) != 0) return Status::error(Status::Code::invalid_argument, what + ": fd:N expected");
+    return app::inherited_socket(what, value.substr(3), fd);
 }
 
 // The CAN bus: a SocketCAN interface, or fd:N, a socketpair end the parent process handed over.

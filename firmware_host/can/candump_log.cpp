@@ -1,7 +1,10 @@
 // candump_log.cpp: writing and parsing can-utils' candump log lines.
 #include "can/candump_log.hpp"
 
+#include <sys/stat.h>
+
 #include <cinttypes>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
@@ -22,8 +25,10 @@ std::size_t format_candump_line(const CanFrame &frame, const char *interface, ch
         n = std::snprintf(line, line_bytes, "(%lld.%06lld) %s %03" PRIX32 "#", whole, micros, interface, frame.id);
     }
     std::size_t used = n < 0 ? 0 : std::min<std::size_t>(static_cast<std::size_t>(n), line_bytes - 1);
-    if (frame.rtr) {
+    if (frame.rtr) {  // "R", and the data length code when there is one
         if (used + 2 < line_bytes) line[used++] = 'R', line[used] = '\0';
+        if (frame.len > 0 && frame.len <= 8 && used + 2 < line_bytes)
+            line[used++] = static_cast<char>('0' + frame.len), line[used] = '\0';
         return used;
     }
     static const char hex[] = "0123456789ABCDEF";
@@ -44,8 +49,25 @@ int hex_value(char c) {
     return -1;
 }
 
+// An error quotes at most this much of a line.
+constexpr std::size_t kQuotedBytes = 80;
+
 Status bad(const std::string &line, const char *what) {
-    return Status::error(Status::Code::invalid_argument, std::string("not a candump log line (") + what + "): " + line);
+    const std::string quoted = line.size() > kQuotedBytes ? line.substr(0, kQuotedBytes) + "..." : line;
+    return Status::error(Status::Code::invalid_argument, std::string("not a candump log line (") + what + "): " + quoted);
+}
+
+bool all_digits(const std::string &text, std::size_t from, std::size_t to) {
+    if (from >= to) return false;
+    for (std::size_t i = from; i < to; ++i)
+        if (text[i] < '0' || text[i] > '9') return false;
+    return true;
+}
+
+// candump's time: whole seconds, '.', and the fraction (candump writes six digits).
+bool is_candump_time(const std::string &text) {
+    const std::size_t dot = text.find('.');
+    return dot != std::string::npos && all_digits(text, 0, dot) && all_digits(text, dot + 1, text.size());
 }
 
 }  // namespace
@@ -57,8 +79,9 @@ Status parse_candump_line(const std::string &line, CanFrame &frame, std::string 
     if (close == std::string::npos) return bad(line, "no ')'");
     char *end = nullptr;
     const std::string time_text = line.substr(1, close - 1);
+    if (!is_candump_time(time_text)) return bad(line, "time of seconds.fraction expected");
     frame.time_s = std::strtod(time_text.c_str(), &end);
-    if (end == time_text.c_str() || *end) return bad(line, "bad time");
+    if (!std::isfinite(frame.time_s)) return bad(line, "time out of range");
     const std::size_t name_start = line.find_first_not_of(' ', close + 1);
     const std::size_t name_end = name_start == std::string::npos ? std::string::npos : line.find(' ', name_start);
     if (name_end == std::string::npos) return bad(line, "no interface");
@@ -74,11 +97,23 @@ Status parse_candump_line(const std::string &line, CanFrame &frame, std::string 
         if (v < 0) return bad(line, "identifier not hex");
         word = word << 4 | static_cast<std::uint32_t>(v);
     }
+    if (id_text.size() == 3 && word > 0x7FFu) return bad(line, "standard identifier above 0x7FF");
+    // Eight digits: a 29-bit identifier, or an error frame's classes with CAN_ERR_FLAG.
+    if (id_text.size() == 8 && (word & ~(id_word_error_flag | 0x1FFFFFFFu))) return bad(line, "identifier beyond 29 bits");
     if (id_text.size() == 8 && !(word & id_word_error_flag)) word |= id_word_extended_flag;
     std::string data = line.substr(hash + 1);
     while (!data.empty() && (data.back() == '\r' || data.back() == ' ')) data.pop_back();
-    if (!data.empty() && (data[0] == 'R' || data[0] == 'r')) word |= id_word_rtr_flag, data.clear();
+    int rtr_length = -1;
+    if (!data.empty() && (data[0] == 'R' || data[0] == 'r')) {
+        // A remote request: "R", or "R" and its data length code.
+        if (data.size() > 2 || (data.size() == 2 && (data[1] < '0' || data[1] > '8')))
+            return bad(line, "remote request of R or R and a length 0-8 expected");
+        word |= id_word_rtr_flag;
+        rtr_length = data.size() == 2 ? data[1] - '0' : 0;
+        data.clear();
+    }
     set_id_word(frame, word);
+    if (rtr_length >= 0) frame.len = static_cast<std::uint8_t>(rtr_length);
     if (data.size() % 2 || data.size() > 16) return bad(line, "data of up to 8 whole bytes expected");
     for (std::size_t i = 0; i < data.size(); i += 2) {
         const int hi = hex_value(data[i]), lo = hex_value(data[i + 1]);
@@ -96,6 +131,9 @@ void CandumpWriter::write(const CanFrame &frame) {
 }
 
 Status read_candump_log(const std::string &path, std::vector<CanFrame> &frames) {
+    struct stat info;
+    if (stat(path.c_str(), &info) != 0) return Status::error(Status::Code::io_error, path + ": cannot be read");
+    if (!S_ISREG(info.st_mode)) return Status::error(Status::Code::invalid_argument, path + ": not a regular file");
     std::ifstream in(path);
     if (!in) return Status::error(Status::Code::io_error, path + ": cannot be read");
     std::string line;
@@ -104,6 +142,9 @@ Status read_candump_log(const std::string &path, std::vector<CanFrame> &frames) 
         CanFrame frame;
         const Status status = parse_candump_line(line, frame);
         if (!status) return Status::error(status.code(), path + ":" + std::to_string(number) + ": " + status.message());
+        if (!frames.empty() && frame.time_s < frames.back().time_s)
+            return Status::error(Status::Code::invalid_argument, path + ":" + std::to_string(number) +
+                                                                     ": time goes backwards (before the previous frame's)");
         frames.push_back(frame);
     }
     return Status::ok();

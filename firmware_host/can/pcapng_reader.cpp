@@ -119,12 +119,13 @@ private:
         if (id >= interfaces_.size()) return fail(at, "packet of undeclared interface " + std::to_string(id));
         const std::uint64_t ticks = static_cast<std::uint64_t>(u32(at + 12)) << 32 | u32(at + 16);
         const std::uint32_t captured = u32(at + 20);
-        if (28u + captured + 4u > length) return fail(at, "captured length runs past the block");
+        if (std::uint64_t{28} + captured + 4 > length) return fail(at, "captured length runs past the block");
         return packet(at, at + 28, captured, interfaces_[id], ticks * interfaces_[id].seconds_per_tick, frames);
     }
 
     Status simple_packet(std::size_t at, std::uint32_t length, std::vector<CanFrame> &frames) {
         if (interfaces_.empty()) return fail(at, "simple packet before any interface description");
+        if (length < 16) return fail(at, "simple packet block too short");
         const std::uint32_t captured = std::min<std::uint32_t>(u32(at + 8), length - 16);
         return packet(at, at + 12, captured, interfaces_[0], 0.0, frames);
     }

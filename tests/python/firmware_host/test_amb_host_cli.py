@@ -100,6 +100,15 @@ def test_can_usage_errors_exit_with_2(amb_host, args):
     assert "usage: amb-host can" in result.stderr
 
 
+@pytest.mark.parametrize("fd", ["99", "0", "4294967299", "-1", "3x"])
+def test_can_sim_epos_refuses_what_is_not_an_inherited_socket(amb_host, fd):
+    # A closed descriptor, a terminal or file, a number beyond an int: one line at once, not a spinning loop.
+    result = run(amb_host, "can", "sim-epos", "--fd", fd)
+    assert result.returncode == 2
+    reason = "not a file descriptor number" if not fd.isdigit() or int(fd) > 65535 else "not an open SOCK_SEQPACKET socket"
+    assert result.stderr.strip() == f"amb-host can sim-epos: --fd {fd}: {reason}"
+
+
 def test_can_decode_names_a_missing_file(amb_host, tmp_path):
     result = run(amb_host, "can", "decode", tmp_path / "absent.pcapng")
     assert result.returncode == 1
@@ -141,5 +150,5 @@ def test_run_checks_settings_and_devices_before_moving_anything(amb_host, repo_r
     assert result.returncode == 1
     assert result.stderr.strip() == "amb-host run: --can fd:0: not an open SOCK_SEQPACKET socket"
     result = run(amb_host, *common, "--can", "fd:zero")
-    assert result.returncode == 1 and "fd:N needs a file descriptor number" in result.stderr
+    assert result.stderr.strip() == "amb-host run: --can fd:zero: not a file descriptor number"
     assert not (tmp_path / "models").exists()
