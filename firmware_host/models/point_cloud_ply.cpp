@@ -1,6 +1,10 @@
 // point_cloud_ply.cpp: a small PLY reader (header, then ASCII or binary rows) and the surfel writer.
 #include "point_cloud_ply.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -63,7 +67,12 @@ Status read_header(std::istream &in, const std::string &path, Header &header) {
             has_format = true;
         } else if (keyword == "element") {
             Element element;
-            if (!(words >> element.name >> element.count)) return invalid(path, "bad element line '" + line + "'");
+            std::string count;
+            errno = 0;
+            char *end = nullptr;
+            if (words >> element.name >> count) element.count = std::strtoull(count.c_str(), &end, 10);
+            if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || errno == ERANGE)
+                return invalid(path, "bad element line '" + line.substr(0, 80) + "'");
             header.elements.push_back(element);
         } else if (keyword == "property") {
             if (header.elements.empty()) return invalid(path, "a property before any element");
@@ -79,6 +88,23 @@ Status read_header(std::istream &in, const std::string &path, Header &header) {
         }  // comment, obj_info and anything else: skipped
     }
     return invalid(path, "the header has no end_header line");
+}
+
+// Every element with rows has properties, and a binary file holds at least each row's scalars: a count
+// that cannot be read is refused before the rows are walked.
+Status check_counts(const Header &header, const std::string &path, std::uint64_t bytes_left) {
+    std::uint64_t least = 0;
+    for (const Element &e : header.elements) {
+        if (e.count == 0) continue;
+        if (e.properties.empty()) return invalid(path, "element '" + e.name + "' has rows but no properties");
+        std::uint64_t row = 0;
+        for (const Property &p : e.properties) row += type_size(p.list_count_type.empty() ? p.type : p.list_count_type);
+        if (header.format != Format::ascii && (e.count > bytes_left / row || least + e.count * row > bytes_left))
+            return invalid(path, "element '" + e.name + "' claims " + std::to_string(e.count) +
+                                     " rows, more than the file's bytes hold");
+        least += header.format == Format::ascii ? 0 : e.count * row;
+    }
+    return Status::ok();
 }
 
 // One scalar of the given type from a binary stream, as double.
@@ -104,6 +130,9 @@ bool read_binary(std::istream &in, const std::string &type, bool swap, double &v
     return true;
 }
 
+// A list longer than this (a face of a billion corners) is not one.
+constexpr double kMaxListEntries = 1e6;
+
 // Reads every element; calls row(element, values) for each row of each element with the scalar values
 // of its non-list properties in order (lists are read and dropped).
 template <class Row>
@@ -124,6 +153,7 @@ Status read_rows(std::istream &in, const std::string &path, const Header &header
                         values.push_back(v);
                         continue;
                     }
+                    if (!(v >= 0 && v <= kMaxListEntries)) return invalid(path, element.name + " " + std::to_string(r) + ": bad list length");
                     const long entries = static_cast<long>(v);
                     for (long k = 0; k < entries; ++k)
                         if (!(words >> v)) return invalid(path, element.name + " " + std::to_string(r) + ": short list");
@@ -137,6 +167,7 @@ Status read_rows(std::istream &in, const std::string &path, const Header &header
                         values.push_back(v);
                         continue;
                     }
+                    if (!(v >= 0 && v <= kMaxListEntries)) return invalid(path, element.name + " " + std::to_string(r) + ": bad list length");
                     const long entries = static_cast<long>(v);
                     for (long k = 0; k < entries; ++k)
                         if (!read_binary(in, p.type, swap, v)) return invalid(path, "the file ends inside a list");
@@ -167,6 +198,11 @@ Status read_vertices(const std::string &path, const std::vector<std::string> &na
     if (!in) return Status::error(Status::Code::io_error, path + ": cannot open: " + std::strerror(errno));
     Header header;
     if (Status s = read_header(in, path, header); !s) return s;
+    const std::streamoff body = in.tellg();
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in.tellg();
+    in.seekg(body);
+    if (Status s = check_counts(header, path, static_cast<std::uint64_t>(size - body)); !s) return s;
     const Element *vertex = nullptr;
     for (const Element &e : header.elements)
         if (e.name == "vertex") vertex = &e;
@@ -184,7 +220,9 @@ Status read_point_cloud_ply(const std::string &path, PointCloud &cloud) {
     cloud = PointCloud{};
     std::vector<int> at;
     bool normals = false;
+    // A vertex without a finite position (a scanner's "no return") is dropped, as PCD readers do.
     const Status status = read_vertices(path, {"x", "y", "z", "nx", "ny", "nz"}, at, [&](const std::vector<double> &v) {
+        if (!std::isfinite(v[at[0]]) || !std::isfinite(v[at[1]]) || !std::isfinite(v[at[2]])) return;
         normals = at[3] >= 0 && at[4] >= 0 && at[5] >= 0;
         for (int k = 0; k < 3; ++k) cloud.points.push_back(static_cast<float>(v[at[k]]));
         if (normals)
@@ -198,9 +236,14 @@ Status read_surfel_ply(const std::string &path, SurfelModelData &model) {
     std::vector<int> at;
     const std::vector<std::string> names = {"x", "y", "z", "nx", "ny", "nz", "radius", "red", "green", "blue", "confidence"};
     bool complete = true;
+    std::size_t first_bad = 0, rows = 0;
+    bool finite = true;
     const Status status = read_vertices(path, names, at, [&](const std::vector<double> &v) {
         for (int k = 3; k < 7; ++k) complete = complete && at[k] >= 0;
         if (!complete) return;
+        ++rows;
+        for (int k = 0; k < 7 && finite; ++k)
+            if (!std::isfinite(v[at[k]])) finite = false, first_bad = rows - 1;
         for (int k = 0; k < 3; ++k) model.positions.push_back(static_cast<float>(v[at[k]]));
         for (int k = 3; k < 6; ++k) model.normals.push_back(static_cast<float>(v[at[k]]));
         model.radii.push_back(static_cast<float>(v[at[6]]));
@@ -209,6 +252,7 @@ Status read_surfel_ply(const std::string &path, SurfelModelData &model) {
     });
     if (!status) return status;
     if (!complete) return invalid(path, "a surfel model needs nx, ny, nz and radius");
+    if (!finite) return invalid(path, "surfel " + std::to_string(first_bad) + " has a position, normal or radius that is not finite");
     return Status::ok();
 }
 

@@ -2,6 +2,7 @@
 import argparse
 import importlib
 import pkgutil
+import re
 import sys
 
 import amb_harness.commands
@@ -37,9 +38,21 @@ def build_parser():
     return parser
 
 
+def lists_as_values(argv):
+    """'--init -0.9,0,...' as '--init=-0.9,0,...': argparse takes a list of numbers that starts with a minus
+    for an option (a lone negative number it reads right)."""
+    joined = []
+    for token in argv:
+        if joined and joined[-1].startswith("--") and "=" not in joined[-1] and re.fullmatch(r"-[\d.][\d.eE+-]*,[\d.,eE+-]*", token):
+            joined[-1] = f"{joined[-1]}={token}"
+        else:
+            joined.append(token)
+    return joined
+
+
 def main(argv=None):
     parser = build_parser()
-    args, extra = parser.parse_known_args(argv)
+    args, extra = parser.parse_known_args(lists_as_values(sys.argv[1:] if argv is None else argv))
     if args.command is None:
         parser.print_help()
         return 2

@@ -7,7 +7,9 @@ neighbours, libcore's solvers for the steps): point-to-plane (the target's norma
 has them, estimated from neighbours otherwise) or Eq. 5.2's point-to-point. --init takes 16 numbers,
 row-major; --json ends the output with {"name": "register", "metrics": {...}}.
 """
+import argparse
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -19,15 +21,48 @@ PCD_TYPES = {("F", 4): "<f4", ("F", 8): "<f8", ("U", 1): "u1", ("U", 2): "<u2", 
              ("I", 2): "<i2", ("I", 4): "<i4"}
 
 
+def positive_number(text):
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"a positive number is needed, got '{text}'")
+    return value
+
+
+def at_least_one(text):
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"a whole number of at least 1 is needed, got '{text}'")
+    return value
+
+
+def numbers(text, count, option):
+    """count comma-separated finite numbers, or a one-line error naming the option."""
+    try:
+        values = [float(x) for x in text.split(",")]
+    except ValueError:
+        raise SystemExit(f"amb register: {option} takes {count} comma-separated numbers, got '{text[:80]}'")
+    if len(values) != count or not all(math.isfinite(v) for v in values):
+        raise SystemExit(f"amb register: {option} takes {count} finite numbers, got {len(values)} in '{text[:80]}'")
+    return values
+
+
 def add_arguments(parser):
     parser.add_argument("source")
     parser.add_argument("target")
     parser.add_argument("--init", help="16 comma-separated numbers, the row-major 4x4 start transform")
     parser.add_argument("--method", choices=("point-to-plane", "point-to-point"), default="point-to-plane")
-    parser.add_argument("--max-distance", type=float, default=0.05, help="metres; pairs farther apart are outliers")
-    parser.add_argument("--max-iterations", type=int, default=60)
+    parser.add_argument("--max-distance", type=positive_number, default=0.05,
+                        help="metres; pairs farther apart are outliers")
+    parser.add_argument("--max-iterations", type=at_least_one, default=60)
     parser.add_argument("--intrinsics", help="fx,fy,cx,cy of depth PNGs")
-    parser.add_argument("--depth-scale", type=float, help="depth PNG units per metre (e.g. 1000 for mm, 5000 for TUM)")
+    parser.add_argument("--depth-scale", type=positive_number,
+                        help="depth PNG units per metre (e.g. 1000 for mm, 5000 for TUM)")
     parser.add_argument("--json", action="store_true")
 
 
@@ -103,10 +138,7 @@ def read_cloud(amb_core, name, args):
     if suffix == ".png":
         if not args.intrinsics or not args.depth_scale:
             raise SystemExit("amb register: depth PNGs need --intrinsics fx,fy,cx,cy and --depth-scale")
-        intrinsics = [float(x) for x in args.intrinsics.split(",")]
-        if len(intrinsics) != 4:
-            raise SystemExit("amb register: --intrinsics takes 4 numbers fx,fy,cx,cy")
-        return read_depth_png(path, intrinsics, args.depth_scale)
+        return read_depth_png(path, numbers(args.intrinsics, 4, "--intrinsics"), args.depth_scale)
     raise SystemExit(f"amb register: {path}: unknown kind of file '{suffix}' (PLY, PCD or PNG)")
 
 
@@ -118,10 +150,7 @@ def run(args):
     target, target_normals = read_cloud(amb_core, args.target, args)
     init = np.eye(4)
     if args.init:
-        values = [float(x) for x in args.init.split(",")]
-        if len(values) != 16:
-            raise SystemExit(f"amb register: --init takes 16 numbers, got {len(values)}")
-        init = np.array(values).reshape(4, 4)
+        init = np.array(numbers(args.init, 16, "--init")).reshape(4, 4)
     try:
         result = amb_core.register_clouds(source, target, init, method=args.method, max_distance_m=args.max_distance,
                                           max_iterations=args.max_iterations, target_normals=target_normals)
@@ -136,4 +165,7 @@ def run(args):
           f"{result['iterations']} iterations", file=sys.stdout)
     if args.json:
         print(json.dumps({"name": "register", "metrics": metrics}))
-    return 0 if result["converged"] else 1
+    if not result["converged"]:
+        print(f"amb register: did not converge within {args.max_iterations} iterations", file=sys.stderr)
+        return 1
+    return 0

@@ -169,6 +169,51 @@ TEST_F(PlyFiles, BadFilesAreRefusedWithTheFileAndTheFault) {
     EXPECT_EQ(amb::host::read_point_cloud_ply(path("missing.ply"), cloud).code(), amb::host::Status::Code::io_error);
 }
 
+TEST_F(PlyFiles, CountsThatCannotBeReadAreRefusedAtOnce) {
+    const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+    // A binary element of 2^64 - 1 rows and no properties: walked, it would spin for ever.
+    write("empty_rows.ply", "ply\nformat binary_little_endian 1.0\nelement junk 18446744073709551615\n"
+                            "element vertex 0\n" + xyz + "end_header\n");
+    write("too_many.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n" + xyz + "end_header\n" +
+                          std::string(24, '\0'));
+    write("negative.ply", "ply\nformat ascii 1.0\nelement vertex -1\n" + xyz + "end_header\n");
+    write("negative_list.ply", "ply\nformat ascii 1.0\nelement vertex 1\n" + xyz +
+                               "property list int float extra\nend_header\n1 2 3 -1\n");
+    PointCloud cloud;
+    const auto refused = [&](const std::string &name) {
+        const amb::host::Status s = amb::host::read_point_cloud_ply(path(name), cloud);
+        EXPECT_FALSE(s) << name;
+        return s.message();
+    };
+    EXPECT_NE(refused("empty_rows.ply").find("element 'junk' has rows but no properties"), std::string::npos);
+    EXPECT_NE(refused("too_many.ply").find("more than the file's bytes hold"), std::string::npos);
+    EXPECT_NE(refused("negative.ply").find("bad element line"), std::string::npos);
+    EXPECT_NE(refused("negative_list.ply").find("bad list length"), std::string::npos);
+}
+
+TEST_F(PlyFiles, VerticesWithoutAFinitePositionAreDroppedAndSurfelsRefused) {
+    // Binary rows of floats, as scanners write them, with NaN and infinity where there was no return.
+    auto floats = [](std::initializer_list<float> values) {
+        std::string bytes;
+        for (float f : values) bytes.append(reinterpret_cast<const char *>(&f), 4);
+        return bytes;
+    };
+    const float nan = std::nanf(""), inf = HUGE_VALF;
+    const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+    write("holes.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + xyz + "end_header\n" +
+                       floats({1, 2, 3, nan, 0, 0, 4, 5, inf}));
+    PointCloud cloud;
+    ASSERT_TRUE(amb::host::read_point_cloud_ply(path("holes.ply"), cloud));
+    EXPECT_EQ(cloud.points, (std::vector<float>{1, 2, 3}));
+    write("bad_surfel.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 2\n" + xyz +
+                            "property float nx\nproperty float ny\nproperty float nz\nproperty float radius\nend_header\n" +
+                            floats({0, 0, 1, 0, 0, -1, 0.001f, 0, 0, 1, 0, 0, -1, nan}));
+    amb::host::SurfelModelData model;
+    const amb::host::Status s = amb::host::read_surfel_ply(path("bad_surfel.ply"), model);
+    EXPECT_NE(s.message().find("surfel 1 has a position, normal or radius that is not finite"), std::string::npos)
+        << s.message();
+}
+
 TEST_F(PlyFiles, SurfelModelsRoundTripAndAreReplacedAtomically) {
     amb::host::SurfelModelData model;
     std::mt19937 random(3);
