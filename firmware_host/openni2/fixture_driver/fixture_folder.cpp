@@ -21,16 +21,41 @@ namespace {
 
 constexpr std::uint8_t kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 constexpr int kPngHeaderBytes = 26;  // signature, IHDR length and type, width, height, bit depth, colour type
+// The largest camera a fixture may describe (a Kinect-class sensor is 640x480; its colour at most 1280x1024).
+constexpr std::int64_t kMaxSide = 4096;
+
+// A PNG of a frame holds at most its raw pixels (bytes each) and zlib's and PNG's overheads: a file larger
+// than this is not one of a frame of this size, and the driver sizes its read buffer from the largest.
+std::size_t largest_png_bytes(const FixtureCamera &camera, int bytes_per_pixel) {
+    const std::size_t raw = (std::size_t(camera.width) * bytes_per_pixel + 1) * std::size_t(camera.height);
+    return raw + raw / 100 + (1 << 16);
+}
+
+// Opens path for reading if it is a regular file (a FIFO or a device would block or never end); -1 and why.
+int open_regular_file(const std::string &path, std::string &why) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) {
+        why = path + ": " + std::strerror(errno);
+        return -1;
+    }
+    struct stat s {};
+    if (::fstat(fd, &s) != 0 || !S_ISREG(s.st_mode)) {
+        ::close(fd);
+        why = path + ": not a regular file";
+        return -1;
+    }
+    return fd;
+}
+
+bool regular_file(const std::string &path) {
+    struct stat s {};
+    return ::stat(path.c_str(), &s) == 0 && S_ISREG(s.st_mode);
+}
 
 std::string frame_file(const std::string &folder, std::size_t frame, const char *kind) {
     char name[40];
     std::snprintf(name, sizeof name, "/frames/%06zu.%s.png", frame, kind);
     return folder + name;
-}
-
-bool file_exists(const std::string &path) {
-    struct stat s {};
-    return ::stat(path.c_str(), &s) == 0 && S_ISREG(s.st_mode);
 }
 
 std::uint32_t big_endian_32(const std::uint8_t *p) {
@@ -41,14 +66,18 @@ std::uint32_t big_endian_32(const std::uint8_t *p) {
 bool check_png_header(const std::string &path, const FixtureCamera &camera, int bit_depth, int colour_type,
                       const char *format, std::size_t &file_bytes, std::string &why) {
     std::uint8_t header[kPngHeaderBytes];
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        why = path + ": " + std::strerror(errno);
-        return false;
-    }
+    const int fd = open_regular_file(path, why);
+    if (fd < 0) return false;
     struct stat s {};
     ::fstat(fd, &s);
     file_bytes = std::size_t(s.st_size);
+    const std::size_t most = largest_png_bytes(camera, (bit_depth / 8) * (colour_type == 2 ? 3 : 1));
+    if (file_bytes > most) {
+        ::close(fd);
+        why = path + ": " + std::to_string(file_bytes) + " bytes, more than a PNG of " + std::to_string(camera.width) +
+              "x" + std::to_string(camera.height) + " pixels holds (" + std::to_string(most) + ")";
+        return false;
+    }
     ssize_t got = ::read(fd, header, sizeof header);
     ::close(fd);
     if (got != kPngHeaderBytes || std::memcmp(header, kPngSignature, 8) != 0 ||
@@ -98,9 +127,14 @@ bool FixtureFolder::open(const std::string &path, std::string &why) {
 }
 
 bool FixtureFolder::read_meta(std::string &why) {
-    std::ifstream file(path_ + "/meta.json");
-    if (!file) {
+    struct stat s {};
+    if (::stat((path_ + "/meta.json").c_str(), &s) != 0) {
         why = "meta.json: missing";
+        return false;
+    }
+    std::ifstream file(path_ + "/meta.json");
+    if (!S_ISREG(s.st_mode) || !file) {
+        why = "meta.json: not a regular file";
         return false;
     }
     nlohmann::json meta = nlohmann::json::parse(file, nullptr, /*allow_exceptions=*/false);
@@ -118,9 +152,10 @@ bool FixtureFolder::read_meta(std::string &why) {
     }
     const nlohmann::json &camera = meta["camera"];
     for (const char *key : {"width", "height"}) {
-        if (!camera.contains(key) || !camera[key].is_number_integer() || camera[key].get<int>() <= 0 ||
-            camera[key].get<int>() % 2 != 0) {
-            why = std::string("meta.json: camera.") + key + " must be a positive even integer";
+        if (!camera.contains(key) || !camera[key].is_number_integer() || camera[key].get<std::int64_t>() <= 0 ||
+            camera[key].get<std::int64_t>() > kMaxSide || camera[key].get<std::int64_t>() % 2 != 0) {
+            why = std::string("meta.json: camera.") + key + " must be a positive even integer of at most " +
+                  std::to_string(kMaxSide);
             return false;
         }
     }
@@ -152,7 +187,7 @@ bool FixtureFolder::read_meta(std::string &why) {
 bool FixtureFolder::find_frames(std::size_t declared_count, std::string &why) {
     std::size_t count = declared_count;
     if (count == 0)
-        while (file_exists(frame_file(path_, count, "depth"))) ++count;
+        while (regular_file(frame_file(path_, count, "depth"))) ++count;
     if (count == 0) {
         why = "frames/000000.depth.png: missing (a fixture needs at least one frame)";
         return false;
@@ -177,6 +212,11 @@ bool FixtureFolder::find_frames(std::size_t declared_count, std::string &why) {
 bool FixtureFolder::read_times(std::string &why) {
     const std::size_t count = depth_files_.size();
     times_us_.clear();
+    struct stat s {};
+    if (::stat((path_ + "/frames.csv").c_str(), &s) == 0 && !S_ISREG(s.st_mode)) {
+        why = path_ + "/frames.csv: not a regular file";
+        return false;
+    }
     std::ifstream file(path_ + "/frames.csv");
     if (!file) {
         for (std::size_t i = 0; i < count; ++i) times_us_.push_back(std::llround(double(i) / camera_.rate_hz * 1e6));
@@ -225,11 +265,8 @@ bool FixtureFolder::read_times(std::string &why) {
 
 bool read_whole_file(const std::string &path, std::uint8_t *buffer, std::size_t capacity, std::size_t &size,
                      std::string &why) {
-    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        why = path + ": " + std::strerror(errno);
-        return false;
-    }
+    const int fd = open_regular_file(path, why);
+    if (fd < 0) return false;
     size = 0;
     for (;;) {
         if (size == capacity) {

@@ -98,7 +98,7 @@ TEST_F(FixtureFolderTest, BadMetaFieldsAreNamed) {
     write_meta("", R"("width": 8, "height": 6, "fy": 5.5, "cx": 3.5, "cy": 2.5)");
     EXPECT_EQ(open_error(), folder + "/meta.json: camera.fx must be a positive number");
     write_meta("", R"("width": 7, "height": 6, "fx": 5, "fy": 5.5, "cx": 3.5, "cy": 2.5)");
-    EXPECT_EQ(open_error(), folder + "/meta.json: camera.width must be a positive even integer");
+    EXPECT_EQ(open_error(), folder + "/meta.json: camera.width must be a positive even integer of at most 4096");
     write_meta(R"("frame_count": -1)");
     EXPECT_EQ(open_error(), folder + "/meta.json: frame_count must be a non-negative integer");
 }
@@ -116,6 +116,33 @@ TEST_F(FixtureFolderTest, MissingOrMismatchedFramesAreNamed) {
                                      "2), found bit depth 16, colour type 0");
     test::write_text(folder + "/frames/000002.rgb.png", "garbage that is long enough to hold a header");
     EXPECT_EQ(open_error(), folder + "/frames/000002.rgb.png: not a PNG file");
+}
+
+TEST_F(FixtureFolderTest, WhatIsNotAFileOrTooLargeIsRefusedNotFollowed) {
+    // meta.json a folder (the stream would throw), a camera of 60000 pixels a side or 2^32 + 640 (truncated
+    // to 640 as an int), a frame that is a FIFO (opening it would block for ever), a frame file larger than
+    // any PNG of the camera's size (the driver's read buffer is sized from the largest file).
+    std::filesystem::remove(folder + "/meta.json");
+    std::filesystem::create_directory(folder + "/meta.json");
+    EXPECT_EQ(open_error(), folder + "/meta.json: not a regular file");
+    std::filesystem::remove(folder + "/meta.json");
+    write_meta("", R"("width": 60000, "height": 60000, "fx": 5, "fy": 5, "cx": 3, "cy": 2)");
+    EXPECT_EQ(open_error(), folder + "/meta.json: camera.width must be a positive even integer of at most 4096");
+    write_meta("", R"("width": 4294967936, "height": 6, "fx": 5, "fy": 5, "cx": 3, "cy": 2)");
+    EXPECT_EQ(open_error(), folder + "/meta.json: camera.width must be a positive even integer of at most 4096");
+    write_meta(R"("frame_count": 3)");
+    std::filesystem::remove(folder + "/frames/000001.rgb.png");
+    ASSERT_EQ(::mkfifo((folder + "/frames/000001.rgb.png").c_str(), 0600), 0);
+    EXPECT_EQ(open_error(), folder + "/frames/000001.rgb.png: not a regular file");
+    std::filesystem::remove(folder + "/frames/000001.rgb.png");
+    write_frame(1, kWidth, kHeight);
+    std::filesystem::resize_file(folder + "/frames/000002.depth.png", std::uintmax_t(1) << 34);  // sparse, 16 GiB
+    const std::string huge = open_error();
+    EXPECT_NE(huge.find(folder + "/frames/000002.depth.png: 17179869184 bytes, more than a PNG of 8x6 pixels holds"),
+              std::string::npos) << huge;
+    std::filesystem::create_directory(folder + "/frames.csv");
+    write_frame(2, kWidth, kHeight);
+    EXPECT_EQ(open_error(), folder + "/frames.csv: not a regular file");
 }
 
 TEST_F(FixtureFolderTest, BadFramesCsvIsNamed) {
