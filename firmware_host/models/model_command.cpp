@@ -1,9 +1,14 @@
 // model_command.cpp: amb-host model check|export: a kinematic model's files from its JSON.
+#include <sys/stat.h>
+
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/commands.hpp"
+#include "atomic_file.hpp"
 #include "dh_table.hpp"
 #include "model_json.hpp"
 #include "urdf.hpp"
@@ -22,6 +27,13 @@ int usage() {
 int failed(const Status &status) {
     std::fprintf(stderr, "amb-host model: %s\n", status.message().c_str());
     return exit_failure;
+}
+
+// Whether two paths name one file (the same inode), or one path when neither exists yet.
+bool same_file(const std::string &a, const std::string &b) {
+    struct stat sa {}, sb {};
+    if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return a == b;
+    return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
 }  // namespace
@@ -53,10 +65,22 @@ int run_model(int argc, char **argv) {
                         j.joint.point[0], j.joint.point[1], j.joint.point[2]);
         return exit_ok;
     }
-    if (!urdf_path.empty())
-        if (Status s = write_urdf(model, urdf_path); !s) return failed(s);
-    if (!dh_path.empty())
-        if (Status s = write_dh_table(model, dh_path); !s) return failed(s);
+    // Both files are made and staged before either replaces its target, so that a failure leaves both as they were.
+    if (!urdf_path.empty() && urdf_path == dh_path)
+        return failed(Status::error(Status::Code::invalid_argument, "--urdf and --dh name the same file " + urdf_path));
+    for (const std::string &out : {urdf_path, dh_path})
+        if (!out.empty() && same_file(out, path))
+            return failed(Status::error(Status::Code::invalid_argument, out + " is the model itself"));
+    std::vector<std::pair<std::string, std::string>> files;
+    if (!urdf_path.empty()) {
+        files.emplace_back(urdf_path, "");
+        if (Status s = model_urdf(model, files.back().second); !s) return failed(s);
+    }
+    if (!dh_path.empty()) {
+        files.emplace_back(dh_path, "");
+        if (Status s = dh_table_csv(model, files.back().second); !s) return failed(s);
+    }
+    if (Status s = write_files_atomically(files); !s) return failed(s);
     return exit_ok;
 }
 

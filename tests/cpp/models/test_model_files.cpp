@@ -2,6 +2,8 @@
 // whose forward kinematics is the model's, and atomic replacement.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -106,7 +108,8 @@ TEST_F(ModelFiles, JsonReadsBackExactly) {
         EXPECT_EQ(a.measurement.poses, b.measurement.poses);
         EXPECT_EQ(a.measurement.direction_sigma_rad, b.measurement.direction_sigma_rad);
     }
-    EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 1)
+        << "no temporary file is left";
 }
 
 TEST_F(ModelFiles, BadJsonIsRefusedNamingTheKey) {
@@ -207,6 +210,21 @@ TEST_F(ModelFiles, AtomicWritesReplaceWholeFilesAndReportFailures) {
     const Status s = write_file_atomically((folder / "no_such_folder" / "x").string(), "x");
     EXPECT_EQ(s.code(), Status::Code::io_error);
     EXPECT_NE(s.message().find("no_such_folder"), std::string::npos);
+}
+
+TEST_F(ModelFiles, AtomicWritesFollowNoPlantedLinkAndKeepTheFilesPermissions) {
+    // A link planted where the old writer put its temporary file: the victim it points to stays as it was.
+    const std::string path = (folder / "model.urdf").string(), victim = (folder / "victim").string();
+    std::ofstream(victim) << "precious";
+    std::filesystem::create_symlink(victim, path + ".tmp");
+    ASSERT_TRUE(write_file_atomically(path, "new"));
+    std::ifstream in(victim);
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), "precious");
+    // A file only its owner may read stays so when it is replaced.
+    ASSERT_EQ(::chmod(path.c_str(), 0600), 0);
+    ASSERT_TRUE(write_file_atomically(path, "newer"));
+    EXPECT_EQ(std::filesystem::status(path).permissions(),
+              std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
 }
 
 }  // namespace

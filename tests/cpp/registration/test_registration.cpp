@@ -2,6 +2,8 @@
 // surfaces, and PLY files (reading clouds in every encoding, surfel models written atomically).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -236,7 +238,8 @@ TEST_F(PlyFiles, SurfelModelsRoundTripAndAreReplacedAtomically) {
     EXPECT_EQ(back.radii, model.radii);
     EXPECT_EQ(back.colours, model.colours);
     EXPECT_EQ(back.confirmations, model.confirmations);
-    EXPECT_NE(::access((file + ".tmp").c_str(), F_OK), 0) << "no temporary file is left";
+    for (const auto &entry : std::filesystem::directory_iterator(folder_))
+        EXPECT_EQ(entry.path().string(), file) << "no temporary file is left";
     // A write that cannot complete leaves the old model in place: here the folder refuses new files.
     ASSERT_EQ(::chmod(folder_.c_str(), 0500), 0);
     model.radii[0] = 0.5f;

@@ -123,3 +123,30 @@ def test_a_bad_model_is_refused_naming_the_key(amb_host, tmp_path):
     assert "joint 2 direction has length 2" in result.stderr
     result = subprocess.run([amb_host, "model", "export", path], capture_output=True, text=True)
     assert result.returncode == 2  # nothing to export: a usage error
+
+
+def test_export_replaces_both_files_or_neither_and_never_the_model(amb_host, tmp_path):
+    model = tmp_path / "model.json"
+    model.write_text(json.dumps(random_model(np.random.default_rng(5))))
+    urdf, dh = tmp_path / "model.urdf", tmp_path / "dh.csv"
+    urdf.write_text("old urdf")
+    urdf.chmod(0o600)
+
+    def export(*args):
+        return subprocess.run([amb_host, "model", "export", model, *args], capture_output=True, text=True)
+    # A DH table that cannot be written (its folder is missing): the URDF is not replaced either.
+    result = export("--urdf", urdf, "--dh", tmp_path / "missing" / "dh.csv")
+    assert result.returncode == 1 and "dh.csv: cannot create its temporary file" in result.stderr
+    assert urdf.read_text() == "old urdf"
+    # Both outputs one file, or an output that is the model itself: refused, nothing written.
+    result = export("--urdf", urdf, "--dh", urdf)
+    assert result.returncode == 1 and "--urdf and --dh name the same file" in result.stderr
+    result = export("--urdf", model)
+    assert result.returncode == 1 and "is the model itself" in result.stderr
+    assert json.loads(model.read_text())["kind"] == "amb.kinematic_model"
+    assert urdf.read_text() == "old urdf"
+    # A good export replaces both and keeps the URDF's owner-only permissions.
+    assert export("--urdf", urdf, "--dh", dh).returncode == 0
+    assert urdf.read_text().startswith("<?xml") and dh.read_text()
+    assert urdf.stat().st_mode & 0o777 == 0o600
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["dh.csv", "model.json", "model.urdf"]
