@@ -1,6 +1,7 @@
 // kinematic_model.cpp: checking a kinematic model and giving it to libcore.
 #include "kinematic_model.hpp"
 
+#include <cctype>
 #include <cstdlib>
 #include <set>
 
@@ -15,6 +16,10 @@ Status check_model(const KinematicModel &model) {
         const ModelJoint &j = model.joints[i];
         const std::string where = "joints[" + std::to_string(i) + "] (" + j.name + ")";
         if (j.name.empty()) return bad("joints[" + std::to_string(i) + "]: the name is empty");
+        // A name goes into the URDF and the DH table's CSV as it is: no character that either would read.
+        for (const char c : j.name)
+            if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
+                return bad("joints[" + std::to_string(i) + "].name: letters, digits, '_', '-' and '.' only");
         if (!names.insert(j.name).second) return bad(where + ": the name is used twice");
         const int r = j.joint.robot_joint;
         if (r < 0 || r >= static_cast<int>(model.joints.size()) || driven[r])
@@ -25,6 +30,10 @@ Status check_model(const KinematicModel &model) {
             return bad(where + ".limits: [" + std::to_string(j.limits.lower_rad) + ", " +
                        std::to_string(j.limits.upper_rad) + "] is empty");
         if (!(j.max_speed >= 0.0)) return bad(where + ".max_speed: must be >= 0");
+        if (!(j.joint.reference_position >= j.limits.lower_rad && j.joint.reference_position <= j.limits.upper_rad))
+            return bad(where + ".reference_position: " + std::to_string(j.joint.reference_position) +
+                       " is outside its limits");
+        if (j.measurement.poses < 0) return bad(where + ".measurement.poses: must be >= 0");
     }
     std::unique_ptr<ModelChain> chain;
     return ModelChain::make(model, chain);

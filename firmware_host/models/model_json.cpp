@@ -1,6 +1,7 @@
 // model_json.cpp: the kinematic model to and from JSON (nlohmann::json).
 #include "model_json.hpp"
 
+#include <climits>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -31,6 +32,19 @@ public:
         if (!object.contains(key)) return fail(where + key, "missing");
         if (!object[key].is_number()) return fail(where + key, "must be a number");
         out = object[key].get<double>();
+        return Status::ok();
+    }
+
+    // A whole number within [lowest, highest] (a larger one is not cut down to fit an int).
+    Status integer(const json &object, const std::string &key, const std::string &where, long long lowest,
+                   long long highest, int &out) const {
+        if (!object.contains(key) || !object[key].is_number_integer()) return fail(where + key, "must be an integer");
+        const bool too_large = object[key].is_number_unsigned() && object[key].get<unsigned long long>() >
+                                                                       static_cast<unsigned long long>(highest);
+        const long long value = object[key].get<long long>();
+        if (too_large || value < lowest || value > highest)
+            return fail(where + key, "must be an integer from " + std::to_string(lowest) + " to " + std::to_string(highest));
+        out = static_cast<int>(value);
         return Status::ok();
     }
 
@@ -81,8 +95,8 @@ Status model_from_json(const std::string &text, const std::string &file, Kinemat
     const json document = json::parse(text, nullptr, false);
     if (document.is_discarded()) return in.fail("(document)", "is not valid JSON");
     if (!document.is_object()) return in.fail("(document)", "must be an object");
-    if (!document.contains("schema") || !document["schema"].is_number_integer() ||
-        document["schema"].get<int>() != model_schema)
+    int schema = 0;
+    if (!in.integer(document, "schema", "", 0, INT_MAX, schema) || schema != model_schema)
         return in.fail("schema", "must be " + std::to_string(model_schema));
     if (!document.contains("kind") || document["kind"] != model_kind)
         return in.fail("kind", std::string("must be \"") + model_kind + "\"");
@@ -110,9 +124,7 @@ Status model_from_json(const std::string &text, const std::string &file, Kinemat
         if (!j.contains("type") || (j["type"] != "revolute" && j["type"] != "prismatic"))
             return in.fail(where + "type", "must be \"revolute\" or \"prismatic\"");
         joint.joint.type = j["type"] == "prismatic" ? AMB_JOINT_PRISMATIC : AMB_JOINT_REVOLUTE;
-        if (!j.contains("robot_joint") || !j["robot_joint"].is_number_integer())
-            return in.fail(where + "robot_joint", "must be an integer");
-        joint.joint.robot_joint = j["robot_joint"].get<int>();
+        if (Status s = in.integer(j, "robot_joint", where, 0, INT_MAX, joint.joint.robot_joint); !s) return s;
         if (!j.contains("direction")) return in.fail(where + "direction", "missing");
         if (Status s = in.numbers(j["direction"], 3, where + "direction", joint.joint.direction); !s) return s;
         if (!j.contains("point")) return in.fail(where + "point", "missing");
@@ -125,8 +137,7 @@ Status model_from_json(const std::string &text, const std::string &file, Kinemat
             const json &m = j["measurement"];
             const std::string at = where + "measurement.";
             if (!m.is_object()) return in.fail(where + "measurement", "must be an object");
-            if (!m.contains("poses") || !m["poses"].is_number_integer()) return in.fail(at + "poses", "must be an integer");
-            joint.measurement.poses = m["poses"].get<int>();
+            if (Status s = in.integer(m, "poses", at, 0, INT_MAX, joint.measurement.poses); !s) return s;
             if (Status s = in.number(m, "direction_sigma_rad", at, joint.measurement.direction_sigma_rad); !s) return s;
             if (Status s = in.number(m, "point_sigma_m", at, joint.measurement.point_sigma_m); !s) return s;
             if (Status s = in.number(m, "motion_per_reading", at, joint.measurement.motion_per_reading); !s) return s;

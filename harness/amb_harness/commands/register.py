@@ -134,11 +134,19 @@ def read_cloud(amb_core, name, args):
         except (OSError, ValueError) as error:
             raise SystemExit(f"amb register: {error}")
     if suffix == ".pcd":
-        return read_pcd(path)
+        try:
+            return read_pcd(path)
+        except (ValueError, KeyError, IndexError, TypeError, UnicodeDecodeError) as error:
+            raise SystemExit(f"amb register: {path}: not a PCD file I can read ({str(error)[:80]})")
     if suffix == ".png":
         if not args.intrinsics or not args.depth_scale:
             raise SystemExit("amb register: depth PNGs need --intrinsics fx,fy,cx,cy and --depth-scale")
-        return read_depth_png(path, numbers(args.intrinsics, 4, "--intrinsics"), args.depth_scale)
+        intrinsics = numbers(args.intrinsics, 4, "--intrinsics")
+        from PIL import UnidentifiedImageError
+        try:
+            return read_depth_png(path, intrinsics, args.depth_scale)
+        except (OSError, ValueError, UnidentifiedImageError) as error:
+            raise SystemExit(f"amb register: {path}: not a depth PNG I can read ({str(error)[:80]})")
     raise SystemExit(f"amb register: {path}: unknown kind of file '{suffix}' (PLY, PCD or PNG)")
 
 

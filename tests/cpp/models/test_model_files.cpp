@@ -132,6 +132,15 @@ TEST_F(ModelFiles, BadJsonIsRefusedNamingTheKey) {
     refused("\"lower\": -1.5", "\"lower\": 2.5", "joints[0] (tilt).limits");
     refused("\"kind\"", "\"sort\"", "kind: must be");
     refused("\"point\"", "\"spot\"", "joints[0].point: missing");
+    // Integers are not cut down to fit (2^32 + 1 read as 1), names go into CSV and URDF as they are, and a
+    // reference or a pose count must make sense.
+    refused("\"schema\": 1", "\"schema\": 4294967297", "model.json: schema: must be 1");
+    refused("\"robot_joint\": 3", "\"robot_joint\": 4294967299", "joints[2].robot_joint: must be an integer from 0 to");
+    refused("\"poses\": 120", "\"poses\": -1", "joints[0].measurement.poses: must be an integer from 0 to");
+    refused("\"name\": \"slide\"", "\"name\": \"sli,de\"", "joints[1].name: letters, digits");
+    refused("\"name\": \"slide\"", "\"name\": \"sli de\"", "joints[1].name: letters, digits");
+    refused("\"name\": \"slide\"", "\"name\": \"sli\\nde\"", "joints[1].name: letters, digits");
+    refused("\"reference_position\": 0.1", "\"reference_position\": 7.0", "joints[0] (tilt).reference_position: 7");
     // libcore's own checks come through with its words.
     KinematicModel long_axis = sample_model();
     long_axis.joints[2].joint.direction[0] = 3.0;

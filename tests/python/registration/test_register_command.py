@@ -51,3 +51,16 @@ def test_vertices_without_a_position_are_dropped_and_the_rest_registered(tmp_pat
     assert code == 0 and metrics["converged"]
     assert np.allclose(np.asarray(metrics["transform"])[:3, 3], [0.004, -0.002, 0.003], atol=5e-4)
     assert np.allclose(np.asarray(metrics["transform"])[:3, :3], np.eye(3), atol=5e-3)
+
+
+@pytest.mark.parametrize("name, content", [("broken.pcd", b"VERSION 0.7\nFIELDS x y z\n"),
+                                           ("binary.pcd", b"\xff\xfe\x00garbage\n" * 3),
+                                           ("depth.png", b"not a png at all")])
+def test_a_malformed_cloud_is_one_line_naming_the_file(tmp_path, name, content):
+    (tmp_path / name).write_bytes(content)
+    binary_ply(tmp_path / "target.ply", np.zeros((10, 3)))
+    with pytest.raises(SystemExit) as stop:
+        cli.main(["register", str(tmp_path / name), str(tmp_path / "target.ply"), "--intrinsics", "500,500,320,240",
+                  "--depth-scale", "1000"])
+    message = str(stop.value.code)
+    assert message.startswith(f"amb register: {tmp_path / name}: not a") and "\n" not in message
