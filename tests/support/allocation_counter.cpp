@@ -1,7 +1,9 @@
 // allocation_counter.cpp: the malloc/new interposer behind CountAllocations.
 //
 // Defining these functions in the executable takes precedence over the C library's (symbol
-// interposition); the real allocator is reached through glibc's __libc_* entry points.
+// interposition); the real allocator is reached through glibc's __libc_* entry points. Under
+// AddressSanitizer the allocator is the sanitizer's own, which must see every allocation: there its
+// malloc hooks count instead.
 #include "allocation_counter.hpp"
 
 #include <atomic>
@@ -12,14 +14,6 @@
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <Eigen/Core>
 
-extern "C" {
-void *__libc_malloc(std::size_t);
-void *__libc_calloc(std::size_t, std::size_t);
-void *__libc_realloc(void *, std::size_t);
-void *__libc_memalign(std::size_t, std::size_t);
-void __libc_free(void *);
-}
-
 namespace {
 std::atomic<std::size_t> allocations{0};
 std::atomic<int> active_scopes{0};
@@ -28,6 +22,28 @@ inline void note_allocation() {
     if (active_scopes.load(std::memory_order_relaxed) > 0) allocations.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+
+// The sanitizer runtime's hook interface (sanitizer/allocator_interface.h, which GCC does not install).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void *, std::size_t),
+                                                         void (*free_hook)(const volatile void *));
+
+namespace {
+void count_malloc(const volatile void *, std::size_t) { note_allocation(); }
+void count_free(const volatile void *) {}
+[[maybe_unused]] const int hooks_installed = __sanitizer_install_malloc_and_free_hooks(count_malloc, count_free);
+}  // namespace
+
+#else
+
+extern "C" {
+void *__libc_malloc(std::size_t);
+void *__libc_calloc(std::size_t, std::size_t);
+void *__libc_realloc(void *, std::size_t);
+void *__libc_memalign(std::size_t, std::size_t);
+void __libc_free(void *);
+}
 
 extern "C" {
 void *malloc(std::size_t size) {
@@ -87,6 +103,8 @@ void operator delete(void *p, std::align_val_t) noexcept { free(p); }
 void operator delete[](void *p, std::align_val_t) noexcept { free(p); }
 void operator delete(void *p, std::size_t, std::align_val_t) noexcept { free(p); }
 void operator delete[](void *p, std::size_t, std::align_val_t) noexcept { free(p); }
+
+#endif  // __SANITIZE_ADDRESS__
 
 namespace amb::test {
 

@@ -2,8 +2,9 @@
 //
 // The test executable that links allocation_counter.cpp replaces malloc, calloc, realloc, free,
 // aligned_alloc, posix_memalign and every operator new/delete; each allocation made while a
-// CountAllocations scope is alive (on any thread) is counted. Eigen's own check is switched off for the
-// scope as well, so a kernel that allocates through Eigen fails loudly.
+// CountAllocations scope is alive (on any thread) is counted (under AddressSanitizer, by its allocator
+// hooks). Eigen's own check is switched off for the scope as well, so a kernel that allocates through
+// Eigen fails loudly.
 //
 //     CountAllocations scope;
 //     for (int i = 0; i < 500; ++i) tracker.step(frame);

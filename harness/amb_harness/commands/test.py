@@ -1,13 +1,15 @@
 """amb test: build everything, run the C++ unit tests (meson test) and the pytest suites, and list every test
 that was skipped with its reason. With CI=true a skip for anything the project installs fails the run
-(amb_harness.skips says which skips a CI run allows)."""
+(amb_harness.skips says which skips a CI run allows). --sanitize builds the C++ (libcore, firmware_host,
+amb-host and the unit tests, not the Python module) in build-sanitize/ with AddressSanitizer and
+UndefinedBehaviorSanitizer and runs the C++ unit tests there, any sanitizer report failing its test."""
 import os
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
-from amb_harness.build import build_environment, ensure_built
+from amb_harness.build import build_environment, ensure_built, run as run_build_step
 from amb_harness.paths import BUILD, ROOT
 from amb_harness.skips import ci_failures, read_skips
 
@@ -17,11 +19,37 @@ HELP = "build everything, run the C++ unit tests (GoogleTest via meson test) and
 def add_arguments(parser):
     parser.add_argument("--cpp-only", action="store_true", help="run only the C++ unit tests")
     parser.add_argument("--python-only", action="store_true", help="run only pytest")
+    parser.add_argument("--sanitize", action="store_true",
+                        help="build the C++ with ASan and UBSan in build-sanitize/ and run its unit tests there")
     parser.add_argument("pytest_args", nargs="*",
                         help="extra arguments for pytest (after --); test paths among them run instead of tests/python")
 
 
+SANITIZE_BUILD = ROOT / "build-sanitize"
+# Every report fails the test it comes from; leaks are reported too.
+SANITIZER_ENVIRONMENT = {"ASAN_OPTIONS": "abort_on_error=1:detect_leaks=1:strict_string_checks=1",
+                         "UBSAN_OPTIONS": "halt_on_error=1:print_stacktrace=1"}
+
+
+def run_sanitized():
+    """The C++ unit tests built and run with AddressSanitizer and UndefinedBehaviorSanitizer."""
+    if not (SANITIZE_BUILD / "build.ninja").exists():
+        print(f"amb: configuring the sanitizer build in {SANITIZE_BUILD.name}/", file=sys.stderr)
+        run_build_step([sys.executable, "-m", "mesonbuild.mesonmain", "setup", str(SANITIZE_BUILD), str(ROOT),
+                        "-Db_sanitize=address,undefined", "-Db_lundef=false", "-Dpython=disabled",
+                        "-Dbuildtype=debugoptimized"])
+    run_build_step([sys.executable, "-m", "mesonbuild.mesonmain", "compile", "-C", str(SANITIZE_BUILD)])
+    print("amb: C++ unit tests under AddressSanitizer and UndefinedBehaviorSanitizer", file=sys.stderr)
+    code = subprocess.run([sys.executable, "-m", "mesonbuild.mesonmain", "test", "-C", str(SANITIZE_BUILD),
+                           "--print-errorlogs", "--num-processes", "2", "--timeout-multiplier", "4"],
+                          env={**build_environment(), **SANITIZER_ENVIRONMENT}).returncode
+    print("amb: all sanitized tests passed" if code == 0 else "amb: FAILED: sanitized C++ unit tests", file=sys.stderr)
+    return 1 if code else 0
+
+
 def run(args):
+    if args.sanitize:
+        return run_sanitized()
     ensure_built()
     failed, skips = [], []
     with tempfile.TemporaryDirectory() as folder:

@@ -18,6 +18,16 @@ std::size_t frame_bytes(const amb_block_flow_config &c) {
     return static_cast<std::size_t>(stride_for(c.width, c.radius)) * static_cast<std::size_t>(c.height + 2 * c.radius);
 }
 
+// The int a C caller stored in an enum field: C lets the field hold any int, and loading one outside the
+// enum's values as the enum is undefined in C++, so a bad value is read as the int it is.
+template <class Enum>
+int stored_int(const Enum &field) {
+    static_assert(sizeof(Enum) == sizeof(int), "an enum field of the C API is an int");
+    int value;
+    std::memcpy(&value, &field, sizeof value);
+    return value;
+}
+
 }  // namespace
 
 int BlockFlow::check_config(const Config &c, ErrorText &why) {
@@ -26,12 +36,12 @@ int BlockFlow::check_config(const Config &c, ErrorText &why) {
                         AMB_FLOW_BLOCK_SIZE, AMB_FLOW_BLOCK_SIZE, kMaxSide, kMaxSide);
     if (c.radius < 1 || c.radius > AMB_FLOW_MAX_RADIUS)
         return why.fail(AMB_E_INVALID_ARGUMENT, "radius %d must be within 1..%d", c.radius, AMB_FLOW_MAX_RADIUS);
-    if (c.kernel < AMB_FLOW_KERNEL_AUTO || c.kernel > AMB_FLOW_KERNEL_AVX2)
-        return why.fail(AMB_E_INVALID_ARGUMENT, "kernel %d is not an amb_flow_kernel", static_cast<int>(c.kernel));
+    if (stored_int(c.kernel) < AMB_FLOW_KERNEL_AUTO || stored_int(c.kernel) > AMB_FLOW_KERNEL_AVX2)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "kernel %d is not an amb_flow_kernel", stored_int(c.kernel));
     if (!flow::kernel_available(c.kernel))
         return why.fail(AMB_E_INVALID_ARGUMENT, "kernel %s cannot run on this CPU", amb_flow_kernel_name(c.kernel));
-    if (c.subpixel < AMB_FLOW_SUBPIXEL_NONE || c.subpixel > AMB_FLOW_SUBPIXEL_EQUIANGULAR)
-        return why.fail(AMB_E_INVALID_ARGUMENT, "subpixel %d is not an amb_flow_subpixel", static_cast<int>(c.subpixel));
+    if (stored_int(c.subpixel) < AMB_FLOW_SUBPIXEL_NONE || stored_int(c.subpixel) > AMB_FLOW_SUBPIXEL_EQUIANGULAR)
+        return why.fail(AMB_E_INVALID_ARGUMENT, "subpixel %d is not an amb_flow_subpixel", stored_int(c.subpixel));
     if (c.still_margin < 0 || c.still_margin > 64 * 255)
         return why.fail(AMB_E_INVALID_ARGUMENT, "still_margin %d must be within 0..%d", c.still_margin, 64 * 255);
     if (c.normalise_brightness != 0 && c.normalise_brightness != 1)
