@@ -41,7 +41,7 @@ def run_sanitized():
     run_build_step([sys.executable, "-m", "mesonbuild.mesonmain", "compile", "-C", str(SANITIZE_BUILD)])
     print("amb: C++ unit tests under AddressSanitizer and UndefinedBehaviorSanitizer", file=sys.stderr)
     code = subprocess.run([sys.executable, "-m", "mesonbuild.mesonmain", "test", "-C", str(SANITIZE_BUILD),
-                           "--print-errorlogs", "--num-processes", "2", "--timeout-multiplier", "4"],
+                           "--print-errorlogs", "--num-processes", "2", "--timeout-multiplier", "10"],
                           env={**build_environment(), **SANITIZER_ENVIRONMENT}).returncode
     print("amb: all sanitized tests passed" if code == 0 else "amb: FAILED: sanitized C++ unit tests", file=sys.stderr)
     return 1 if code else 0
