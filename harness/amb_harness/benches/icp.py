@@ -130,10 +130,17 @@ class Open3dIcp:
         self.estimation = open3d.pipelines.registration.TransformationEstimationPointToPlane()
 
     def criteria(self, max_iteration=None):
-        registration = self.o3d.pipelines.registration
+        """Its defaults, or with max_iteration exactly that many iterations (relative criteria 0)."""
         if max_iteration is None:
-            return registration.ICPConvergenceCriteria(**self.DEFAULTS)
-        return registration.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0, max_iteration=max_iteration)
+            return self.o3d.pipelines.registration.ICPConvergenceCriteria(**self.DEFAULTS)
+        return self.o3d.pipelines.registration.ICPConvergenceCriteria(relative_fitness=0.0, relative_rmse=0.0,
+                                                                      max_iteration=max_iteration)
+
+    def capped(self, max_iteration, count):
+        """The criteria of a run (defaults for max_iteration None) stopped after count iterations at most."""
+        if max_iteration is not None:
+            return self.criteria(count)
+        return self.o3d.pipelines.registration.ICPConvergenceCriteria(**dict(self.DEFAULTS, max_iteration=count))
 
     def target(self, cloud_points, cloud_normals):
         target = self.o3d.geometry.PointCloud(self.o3d.utility.Vector3dVector(cloud_points.astype(np.float64)))
@@ -154,16 +161,13 @@ class Open3dIcp:
 
     def iterations(self, cloud_points, cloud_normals, guess, max_iteration=None):
         """The iterations the run of track() made (its legacy pipeline does not report them): the fewest after
-        which a run stopped there ends where the whole run ends."""
+        which a run stopped there ends where the whole run ends (to 1e-9, below any pose the bench measures)."""
         target = self.target(cloud_points, cloud_normals)
         full = self.align(target, guess, self.criteria(max_iteration))
         cap = max_iteration or self.DEFAULTS["max_iteration"]
-        for count in range(1, cap):
-            if np.array_equal(self.align(target, guess, self.criteria(count) if max_iteration else
-                                         self.o3d.pipelines.registration.ICPConvergenceCriteria(
-                                             **dict(self.DEFAULTS, max_iteration=count))), full):
-                return count
-        return cap
+        return next((count for count in range(1, cap)
+                     if np.allclose(self.align(target, guess, self.capped(max_iteration, count)), full, rtol=0.0,
+                                    atol=1e-9)), cap)
 
 
 class OpenCvOdometry:

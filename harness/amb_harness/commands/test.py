@@ -73,9 +73,10 @@ def run(args):
     for skip in skips:
         print(f"amb: skipped {skip.test}: {skip.reason}", file=sys.stderr)
     print(f"amb: {len(skips)} tests skipped", file=sys.stderr)
-    if os.environ.get("CI") == "true" and ci_failures(skips):
-        failed.append(f"{len(ci_failures(skips))} skipped for what the project installs, which a CI run does not allow "
-                      f"({'; '.join(f'{s.test}: {s.reason}' for s in ci_failures(skips))})")
+    refused = ci_failures(skips) if os.environ.get("CI") == "true" else []
+    if refused:
+        failed.append(f"{len(refused)} skipped for what the project installs, which a CI run does not allow "
+                      f"({'; '.join(f'{s.test}: {s.reason}' for s in refused)})")
     if failed:
         print(f"amb: FAILED: {', '.join(failed)}", file=sys.stderr)
         return 1

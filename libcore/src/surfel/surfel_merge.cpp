@@ -67,7 +67,8 @@ int SurfelModel::merge(const DepthCloud &cloud, const Matrix4 &T_cam_model, amb_
     associate_projectively(points(), pose, cloud, nearest_depth_, surfel_of_point_, nullptr);
     const float *normals = cloud.normals();
     auto has_normal = [&](std::int32_t j) { return normals[3 * j] != 0.0f || normals[3 * j + 1] != 0.0f || normals[3 * j + 2] != 0.0f; };
-    // A point within d_max of its surfel but turned from it beyond max_normal_angle is another surface.
+    // A point within d_max of its surfel but turned from it beyond max_normal_angle is another surface: it is
+    // left unmatched, to become a surfel of its own.
     const float d_max = static_cast<float>(config_.d_max_m);
     const bool check_normals = config_.max_normal_angle_rad > 0;
     const float min_cos = static_cast<float>(std::cos(config_.max_normal_angle_rad));
@@ -77,8 +78,10 @@ int SurfelModel::merge(const DepthCloud &cloud, const Matrix4 &T_cam_model, amb_
         return surfel_normal.dot(Eigen::Map<const Eigen::Vector3f>(normals + 3 * j)) < min_cos;
     };
     std::int32_t unmatched = 0;
-    for (std::int32_t j = 0; j < cloud.size(); ++j)
-        unmatched += has_normal(j) && (surfel_of_point_[j] < 0 || another_surface(j, surfel_of_point_[j]));
+    for (std::int32_t j = 0; j < cloud.size(); ++j) {
+        if (surfel_of_point_[j] >= 0 && another_surface(j, surfel_of_point_[j])) surfel_of_point_[j] = -1;
+        unmatched += has_normal(j) && surfel_of_point_[j] < 0;
+    }
     // Counted first, so that a merge over capacity leaves the model untouched.
     if (count_ + unmatched > config_.capacity)
         return error_.fail(AMB_E_CAPACITY, "%d surfels and %d new ones exceed capacity %d", count_, unmatched,
@@ -88,7 +91,7 @@ int SurfelModel::merge(const DepthCloud &cloud, const Matrix4 &T_cam_model, amb_
     for (std::int32_t j = 0; j < cloud.size(); ++j) {
         if (!has_normal(j)) continue;
         const std::int32_t i = surfel_of_point_[j];
-        if (i < 0 || another_surface(j, i)) {
+        if (i < 0) {
             make_surfel(count_++, cloud, j, T_model_cam);
             ++stats.added;
             continue;
