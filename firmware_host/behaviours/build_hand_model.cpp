@@ -122,29 +122,53 @@ Status remove_what_stays_behind(Robot &robot, Camera &camera, HandTracker &track
         !(config.limit_margin_rad >= 0) || config.rounds < 1)
         return Status::error(Status::Code::invalid_argument,
                              "turn_rad, speed_rad_s, arrived_rad and tolerance_m must be > 0, limit_margin_rad >= 0, rounds >= 1");
+    if (!(config.wrist_turn_rad >= 0) || (config.wrist_turn_rad > 0 && (config.wrist_joint >= joints ||
+                                                                         !(config.wrist_limits.lower_rad < config.wrist_limits.upper_rad))))
+        return Status::error(Status::Code::invalid_argument,
+                             "wrist_turn_rad must be >= 0, and when > 0 the wrist joint one of the robot's with limits lower < upper");
     const TurnSpeed how{config.speed_rad_s, config.max_speeds_rad_s, config.arrived_rad, config.frame_timeout_s,
                         config.max_frames};
     auto vote = [&](const Frame &tracked) { return tracker.observe_left_behind(tracked, config.tolerance_m); };
+    auto only_track = [](const Frame &) { return Status::ok(); };
     std::vector<double> start(joints);
     Frame frame;
-    for (int round = 0; round < config.rounds; ++round) {
-        for (const DistalJoint &distal : config.joints) {
-            double time_s = 0;
-            if (Status s = robot.read_positions(start.data(), &time_s); !s) return s;
-            const double at = start[distal.joint];
-            const double up = std::min(at + config.turn_rad, distal.upper_rad - config.limit_margin_rad);
-            const double down = std::max(at - config.turn_rad, distal.lower_rad + config.limit_margin_rad);
-            if (Status s = tracker.mark_places(); !s) return s;
-            for (const double target_angle : {up, down, at}) {
-                if (Status s = turn_tracking(robot, camera, tracker, start, distal.joint, target_angle, how, report.frames,
-                                             report.lost_frames, frame, vote);
-                    !s)
-                    return s;
+    auto turn_the_distal_joints = [&]() -> Status {
+        for (int round = 0; round < config.rounds; ++round) {
+            for (const DistalJoint &distal : config.joints) {
+                double time_s = 0;
+                if (Status s = robot.read_positions(start.data(), &time_s); !s) return s;
+                const double at = start[distal.joint];
+                const double up = std::min(at + config.turn_rad, distal.upper_rad - config.limit_margin_rad);
+                const double down = std::max(at - config.turn_rad, distal.lower_rad + config.limit_margin_rad);
+                if (Status s = tracker.mark_places(); !s) return s;
+                for (const double target_angle : {up, down, at}) {
+                    if (Status s = turn_tracking(robot, camera, tracker, start, distal.joint, target_angle, how,
+                                                 report.frames, report.lost_frames, frame, vote);
+                        !s)
+                        return s;
+                }
+                int removed = 0;
+                if (Status s = tracker.remove_left_behind(removed); !s) return s;
+                report.removed += removed;
             }
-            int removed = 0;
-            if (Status s = tracker.remove_left_behind(removed); !s) return s;
-            report.removed += removed;
         }
+        return Status::ok();
+    };
+    if (Status s = turn_the_distal_joints(); !s) return s;
+    if (config.wrist_turn_rad == 0) return Status::ok();
+    double time_s = 0;
+    if (Status s = robot.read_positions(start.data(), &time_s); !s) return s;
+    const double wrist = start[config.wrist_joint];
+    const double up = std::min(wrist + config.wrist_turn_rad, config.wrist_limits.upper_rad - config.limit_margin_rad);
+    const double down = std::max(wrist - config.wrist_turn_rad, config.wrist_limits.lower_rad + config.limit_margin_rad);
+    for (const double wrist_angle : {up, down, wrist}) {
+        if (Status s = turn_tracking(robot, camera, tracker, start, config.wrist_joint, wrist_angle, how, report.frames,
+                                     report.lost_frames, frame, only_track);
+            !s)
+            return s;
+        if (wrist_angle == wrist) break;
+        if (Status s = turn_the_distal_joints(); !s) return s;
+        if (Status s = robot.read_positions(start.data(), &time_s); !s) return s;
     }
     return Status::ok();
 }

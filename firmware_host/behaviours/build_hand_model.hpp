@@ -16,7 +16,12 @@
 // joint turns beside the hand (a wrist cover) is in the model and stays where it was while these joints
 // turn. Before each joint's turns every surfel's place becomes where it is (HandTracker::mark_places); every
 // tracked frame votes; after the joint's turns the surfels shown staying go. Rounds repeat it all: each
-// tracks the turns better, with less left behind.
+// tracks the turns better, with less left behind. With wrist_turn_rad, the wrist then turns that far each
+// way (tracking, within its limits less the margin) and the rounds are made again there, and the wrist
+// comes back: a cover that the wrist turns about its own axis (a forearm or wrist housing, round about the
+// wrist's axis) looks to the wrist turn as if it followed the hand, so the model holds it all round, and
+// from one wrist angle the camera sees only the half of it that faces it; a surfel can only be voted on
+// where the camera sees its place.
 //
 // TrackHand is then the HandPoseSource the other behaviours use: each next() grabs a frame and tracks the
 // hand in it.
@@ -74,6 +79,9 @@ struct DistalTurnsConfig {
     int max_frames = 5000;            // per turn
     int rounds = 2;
     double tolerance_m = 0.003;       // of the stayed/followed votes
+    std::size_t wrist_joint = 0;      // the joint that turned the hand while its model was built ...
+    JointRange wrist_limits{-3.14159265358979323846, 3.14159265358979323846};
+    double wrist_turn_rad = 0;        // ... turned this far each way for the rounds again; 0: not turned
 };
 
 struct DistalTurnsReport {

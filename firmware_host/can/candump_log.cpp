@@ -10,9 +10,13 @@
 
 namespace amb::host::can {
 
+// Beyond any capture's Unix time (about the year 33658), and within what a line's microseconds can count.
+constexpr double kLatestTime_s = 1e12;
+
 std::size_t format_candump_line(const CanFrame &frame, const char *interface, char *line, std::size_t line_bytes) {
     if (line_bytes == 0) return 0;
-    const double t = frame.time_s < 0 ? 0 : frame.time_s;
+    // A time no capture holds (negative, not finite, beyond kLatestTime_s) is written as 0.
+    const double t = frame.time_s >= 0 && frame.time_s < kLatestTime_s ? frame.time_s : 0;
     const auto seconds = static_cast<long long>(t);
     long long micros = static_cast<long long>((t - seconds) * 1e6 + 0.5);
     long long whole = seconds;
@@ -81,7 +85,7 @@ Status parse_candump_line(const std::string &line, CanFrame &frame, std::string 
     const std::string time_text = line.substr(1, close - 1);
     if (!is_candump_time(time_text)) return bad(line, "time of seconds.fraction expected");
     frame.time_s = std::strtod(time_text.c_str(), &end);
-    if (!std::isfinite(frame.time_s)) return bad(line, "time out of range");
+    if (!(frame.time_s < kLatestTime_s)) return bad(line, "time out of range");
     const std::size_t name_start = line.find_first_not_of(' ', close + 1);
     const std::size_t name_end = name_start == std::string::npos ? std::string::npos : line.find(' ', name_start);
     if (name_end == std::string::npos) return bad(line, "no interface");

@@ -95,6 +95,7 @@ const std::vector<Key<HandModelSettings>> &hand_model_keys() {
         {"max_lost_fraction", &S::max_lost_fraction, {0.0, true, 1.0}},
         {"distal_turn_rad", &S::distal_turn_rad, positive},
         {"distal_rounds", &S::distal_rounds, non_negative},
+        {"distal_wrist_turn_rad", &S::distal_wrist_turn_rad, {0.0, true, M_PI}},
         {"phi_model_deg", &S::phi_model_deg, {0.0, false, 90.0}},
         {"d_max_m", &S::d_max_m, positive},
         {"merge_normal_angle_deg", &S::merge_normal_angle_deg, {0.0, true, 90.0}},

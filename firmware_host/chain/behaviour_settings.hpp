@@ -73,6 +73,7 @@ struct HandModelSettings {
     // The joints after the wrist joint in its group, turned each way to remove what stays behind them.
     double distal_turn_rad = 0.35;
     int distal_rounds = 2;                 // 0: no distal turns (the thesis)
+    double distal_wrist_turn_rad = 0.0;    // the turns again with the wrist this far each way; 0: only where it is
     // The hand tracker: cloud, ICP and surfel model.
     double phi_model_deg = 5.0;            // a merge every phi_model of rotation (Sec. 4.2.3.2)
     double d_max_m = 0.01;                 // the merge rules' depth threshold (Sec. 4.2.3.2)

@@ -120,6 +120,9 @@ DistalTurnsConfig distal_turns_config(const RobotConfig &robot, const HandModelS
     c.max_speeds_rad_s = max_speeds(robot);
     c.frame_timeout_s = s.frame_timeout_s;
     c.rounds = s.distal_rounds;
+    c.wrist_joint = robot.wrist_joint;
+    c.wrist_limits = robot.joints[robot.wrist_joint].exploratory_limits();
+    c.wrist_turn_rad = s.distal_wrist_turn_rad;
     c.tolerance_m = s.left_behind_tolerance_m > 0 ? s.left_behind_tolerance_m : c.tolerance_m;
     return c;
 }

@@ -192,10 +192,10 @@ std::vector<int> columns(const Element &element, const std::vector<std::string> 
     return at;
 }
 
+// The vertices of the PLY in `in` (path names it in messages), each row handed to use.
 template <class Use>
-Status read_vertices(const std::string &path, const std::vector<std::string> &names, std::vector<int> &at, Use use) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return Status::error(Status::Code::io_error, path + ": cannot open: " + std::strerror(errno));
+Status read_vertices(std::istream &in, const std::string &path, const std::vector<std::string> &names,
+                     std::vector<int> &at, Use use) {
     Header header;
     if (Status s = read_header(in, path, header); !s) return s;
     const std::streamoff body = in.tellg();
@@ -214,46 +214,95 @@ Status read_vertices(const std::string &path, const std::vector<std::string> &na
     });
 }
 
-}  // namespace
-
-Status read_point_cloud_ply(const std::string &path, PointCloud &cloud) {
-    cloud = PointCloud{};
-    std::vector<int> at;
-    bool normals = false;
-    // A vertex without a finite position (a scanner's "no return") is dropped, as PCD readers do.
-    const Status status = read_vertices(path, {"x", "y", "z", "nx", "ny", "nz"}, at, [&](const std::vector<double> &v) {
-        if (!std::isfinite(v[at[0]]) || !std::isfinite(v[at[1]]) || !std::isfinite(v[at[2]])) return;
-        normals = at[3] >= 0 && at[4] >= 0 && at[5] >= 0;
-        for (int k = 0; k < 3; ++k) cloud.points.push_back(static_cast<float>(v[at[k]]));
-        if (normals)
-            for (int k = 3; k < 6; ++k) cloud.normals.push_back(static_cast<float>(v[at[k]]));
-    });
-    return status;
+// The PLY's bytes from the file at path, or from bytes in memory when path is null.
+template <class Read>
+Status with_ply_stream(const std::string *bytes, const std::string &what, Read read) {
+    if (bytes) {
+        std::istringstream in(*bytes, std::ios::binary);
+        return read(static_cast<std::istream &>(in));
+    }
+    std::ifstream in(what, std::ios::binary);
+    if (!in) return Status::error(Status::Code::io_error, what + ": cannot open: " + std::strerror(errno));
+    return read(static_cast<std::istream &>(in));
 }
 
-Status read_surfel_ply(const std::string &path, SurfelModelData &model) {
+// A vertex without a position finite as float (a scanner's "no return") is dropped, as PCD readers do.
+Status point_cloud_from(std::istream &in, const std::string &path, PointCloud &cloud) {
+    cloud = PointCloud{};
+    std::vector<int> at;
+    return read_vertices(in, path, {"x", "y", "z", "nx", "ny", "nz"}, at, [&](const std::vector<double> &v) {
+        float p[6];
+        const bool normals = at[3] >= 0 && at[4] >= 0 && at[5] >= 0;
+        for (int k = 0; k < (normals ? 6 : 3); ++k) p[k] = static_cast<float>(v[at[k]]);
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return;
+        cloud.points.insert(cloud.points.end(), p, p + 3);
+        if (normals) cloud.normals.insert(cloud.normals.end(), p + 3, p + 6);
+    });
+}
+
+// v as an integer within [lowest, highest], or false.
+bool whole_within(double v, double lowest, double highest) { return v >= lowest && v <= highest && v == std::floor(v); }
+
+Status surfels_from(std::istream &in, const std::string &path, SurfelModelData &model) {
     model = SurfelModelData{};
     std::vector<int> at;
     const std::vector<std::string> names = {"x", "y", "z", "nx", "ny", "nz", "radius", "red", "green", "blue", "confidence"};
-    bool complete = true;
-    std::size_t first_bad = 0, rows = 0;
-    bool finite = true;
-    const Status status = read_vertices(path, names, at, [&](const std::vector<double> &v) {
-        for (int k = 3; k < 7; ++k) complete = complete && at[k] >= 0;
-        if (!complete) return;
-        ++rows;
-        for (int k = 0; k < 7 && finite; ++k)
-            if (!std::isfinite(v[at[k]])) finite = false, first_bad = rows - 1;
-        for (int k = 0; k < 3; ++k) model.positions.push_back(static_cast<float>(v[at[k]]));
-        for (int k = 3; k < 6; ++k) model.normals.push_back(static_cast<float>(v[at[k]]));
-        model.radii.push_back(static_cast<float>(v[at[6]]));
+    std::string bad;  // the first surfel that cannot be one, and why
+    const Status status = read_vertices(in, path, names, at, [&](const std::vector<double> &v) {
+        if (!bad.empty()) return;
+        for (int k = 3; k < 7; ++k)
+            if (at[k] < 0) {
+                bad = "a surfel model needs nx, ny, nz and radius";
+                return;
+            }
+        const std::string surfel = "surfel " + std::to_string(model.size());
+        float f[7];
+        for (int k = 0; k < 7; ++k) {
+            f[k] = static_cast<float>(v[at[k]]);
+            if (!std::isfinite(f[k])) {
+                bad = surfel + " has a position, normal or radius that is not finite";
+                return;
+            }
+        }
+        for (int k = 7; k < 10; ++k)
+            if (at[k] >= 0 && !whole_within(v[at[k]], 0, 255)) {
+                bad = surfel + " has a colour outside 0..255";
+                return;
+            }
+        if (at[10] >= 0 && !whole_within(v[at[10]], 0, INT32_MAX)) {
+            bad = surfel + " has a confidence that is not a count";
+            return;
+        }
+        model.positions.insert(model.positions.end(), f, f + 3);
+        model.normals.insert(model.normals.end(), f + 3, f + 6);
+        model.radii.push_back(f[6]);
         for (int k = 7; k < 10; ++k) model.colours.push_back(at[k] >= 0 ? static_cast<std::uint8_t>(v[at[k]]) : 0);
         model.confirmations.push_back(at[10] >= 0 ? static_cast<std::int32_t>(v[at[10]]) : 1);
     });
     if (!status) return status;
-    if (!complete) return invalid(path, "a surfel model needs nx, ny, nz and radius");
-    if (!finite) return invalid(path, "surfel " + std::to_string(first_bad) + " has a position, normal or radius that is not finite");
+    if (!bad.empty()) {
+        model = SurfelModelData{};
+        return invalid(path, bad);
+    }
     return Status::ok();
+}
+
+}  // namespace
+
+Status read_point_cloud_ply(const std::string &path, PointCloud &cloud) {
+    return with_ply_stream(nullptr, path, [&](std::istream &in) { return point_cloud_from(in, path, cloud); });
+}
+
+Status parse_point_cloud_ply(const std::string &bytes, const std::string &what, PointCloud &cloud) {
+    return with_ply_stream(&bytes, what, [&](std::istream &in) { return point_cloud_from(in, what, cloud); });
+}
+
+Status read_surfel_ply(const std::string &path, SurfelModelData &model) {
+    return with_ply_stream(nullptr, path, [&](std::istream &in) { return surfels_from(in, path, model); });
+}
+
+Status parse_surfel_ply(const std::string &bytes, const std::string &what, SurfelModelData &model) {
+    return with_ply_stream(&bytes, what, [&](std::istream &in) { return surfels_from(in, what, model); });
 }
 
 Status write_surfel_ply(const std::string &path, const SurfelModelData &model) {

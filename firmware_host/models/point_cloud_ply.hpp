@@ -32,6 +32,9 @@ struct SurfelModelData {
 // x, y, z (the message names the file and what is wrong).
 Status read_point_cloud_ply(const std::string &path, PointCloud &cloud);
 Status read_surfel_ply(const std::string &path, SurfelModelData &model);
+// The same from a PLY's bytes in memory; what names them in a message.
+Status parse_point_cloud_ply(const std::string &bytes, const std::string &what, PointCloud &cloud);
+Status parse_surfel_ply(const std::string &bytes, const std::string &what, SurfelModelData &model);
 Status write_surfel_ply(const std::string &path, const SurfelModelData &model);
 // The bytes write_surfel_ply writes; what names the model in a message.
 Status surfel_ply_bytes(const SurfelModelData &model, const std::string &what, std::string &bytes);

@@ -17,11 +17,19 @@ def build_environment():
     return env
 
 
-def run(command, **kwargs):
-    """Runs a command with its output on standard error; raises SystemExit with its code on failure."""
-    result = subprocess.run(command, stdout=sys.stderr, env=build_environment(), **kwargs)
+def run(command, env=None, **kwargs):
+    """Runs a command (in env, build_environment() by default) with its output on standard error; raises
+    SystemExit with its code on failure."""
+    result = subprocess.run(command, stdout=sys.stderr, env=env or build_environment(), **kwargs)
     if result.returncode != 0:
         raise SystemExit(f"amb: '{' '.join(map(str, command))}' failed with exit code {result.returncode}")
+
+
+def ensure_debian_packages(package_list):
+    """Installs what package_list (a setup/ list) names and this machine lacks, as ./amb installs its own
+    list (setup/bootstrap.sh), for commands that need more than the default build (amb fuzz)."""
+    run(["bash", "-c", 'source "$AMB_ROOT/setup/bootstrap.sh" && amb_ensure_debian_packages "$1"', "bash",
+         str(package_list)], env={**build_environment(), "AMB_ROOT": str(ROOT)})
 
 
 def ensure_built():

@@ -121,6 +121,10 @@ def load_robot_description(path=None):
         raise RobotDescriptionError(f"{path}: cannot read the robot description: {error.strerror}") from None
     except tomllib.TOMLDecodeError as error:
         raise RobotDescriptionError(f"{path.name}: not valid TOML: {error}") from None
+    except UnicodeDecodeError as error:
+        raise RobotDescriptionError(f"{path.name}: not UTF-8 text (byte {error.start})") from None
+    except RecursionError:
+        raise RobotDescriptionError(f"{path.name}: arrays or tables nested too deeply") from None
 
     schema = _integer(document, "schema", where.key("schema"), minimum=1)
     if schema != SCHEMA:
@@ -305,7 +309,8 @@ def _check_model(model_path, joints, hand_body, camera_body, where):
     try:
         model = mujoco.MjModel.from_xml_path(str(model_path))
     except ValueError as error:
-        raise RobotDescriptionError(f"{mjcf}: MuJoCo cannot load it: {error}") from None
+        # MuJoCo's message runs over several lines; the error is one.
+        raise RobotDescriptionError(f"{mjcf}: MuJoCo cannot load it: {' '.join(str(error).split())}") from None
     bodies = {}
     for key, name in (("robot.hand_body", hand_body), ("robot.camera_body", camera_body)):
         body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, name)

@@ -2,6 +2,7 @@
 #include "canopen/301/frame_decoder.hpp"
 
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 
 #include "canopen/301/cob_id.hpp"
@@ -151,7 +152,8 @@ void describe_frame(const can::CanFrame &f, char *text, std::size_t text_bytes) 
     }
     if (d.kind == FrameKind::tpdo || d.kind == FrameKind::rpdo || d.kind == FrameKind::unknown) {
         more(" data");
-        for (int i = 0; i < f.len; ++i) more(" %02X", f.data[i]);
+        // A length beyond a classical frame's 8 bytes (a corrupt frame) shows what the frame holds.
+        for (int i = 0; i < std::min<int>(f.len, static_cast<int>(f.data.size())); ++i) more(" %02X", f.data[i]);
     }
 }
 

@@ -50,16 +50,29 @@ class KinematicModelFile:
 def load_model(path):
     name = getattr(path, "name", str(path))
     try:
-        document = json.loads(open(path, encoding="utf-8").read())
+        with open(path, encoding="utf-8") as file:
+            document = json.loads(file.read())
     except (OSError, json.JSONDecodeError) as error:
         raise ModelFileError(f"{name}: {error}") from error
-    if document.get("schema") != SCHEMA or document.get("kind") != KIND:
+    except UnicodeDecodeError as error:
+        raise ModelFileError(f"{name}: not UTF-8 text (byte {error.start})") from error
+    except RecursionError as error:
+        raise ModelFileError(f"{name}: nested too deeply") from error
+    if not isinstance(document, dict) or document.get("schema") != SCHEMA or document.get("kind") != KIND:
         raise ModelFileError(f"{name}: schema/kind: not a schema {SCHEMA} {KIND} file")
-    for i, joint in enumerate(document.get("joints", [])):
+    if "joints" not in document:
+        raise ModelFileError(f"{name}: joints: missing")
+    joints = document["joints"]
+    if not isinstance(joints, list) or not all(isinstance(joint, dict) for joint in joints):
+        raise ModelFileError(f"{name}: joints: must be a list of objects")
+    for i, joint in enumerate(joints):
         for key in ("name", "type", "robot_joint", "direction", "point", "reference_position", "lower", "upper"):
             if key not in joint:
                 raise ModelFileError(f"{name}: joints[{i}].{key}: missing")
-    hand = np.asarray(document.get("T_cam_hand_reference"), float)
+    try:
+        hand = np.asarray(document.get("T_cam_hand_reference"), float)
+    except (TypeError, ValueError):
+        hand = np.zeros(0)
     if hand.shape != (4, 4):
         raise ModelFileError(f"{name}: T_cam_hand_reference: must be 4x4")
-    return KinematicModelFile(robot=document.get("robot", ""), joints=document["joints"], T_cam_hand_reference=hand)
+    return KinematicModelFile(robot=document.get("robot", ""), joints=joints, T_cam_hand_reference=hand)

@@ -55,7 +55,10 @@ def score_hand_model(run, world, camera):
     truth = world.robot_truth()
     offsets = truth["homing_offsets"]
     frames = layer_frames(camera, record)
-    views = [world.truth_at(t, q + offsets) for t, q in frames[::VIEW_EVERY]]
+    # What the model should cover is what the camera saw while it was built: the wrist turn's frames (the
+    # distal turns after it only track and remove, and show the hand from angles it never merged).
+    built_until = frames[0][0] + record["figures"]["turn_s"] + 1e-6
+    views = [world.truth_at(t, q + offsets) for t, q in frames[::VIEW_EVERY] if t <= built_until]
     samples = sample_mesh(truth["hand_vertices"], truth["hand_faces"], MESH_SAMPLES, np.random.default_rng(run.seed))
     seen = seen_mask(samples, views, world.description.camera)
     surfels = amb_core.read_surfel_ply(str(run.folder / "hand_model.ply"))

@@ -13,17 +13,23 @@ namespace {
 
 using amb::host::Status;
 
-// One wrist joint (and a neck joint that never moves) with a trapezoid-free, constant-speed motion.
+// A wrist joint and a flexion joint after it (and a neck joint that never moves) with trapezoid-free,
+// constant-speed motions.
 struct FakeWorld {
     double time = 0, wrist = 0, target = 0, speed = 0;
-    double limit = 1.75;
+    double flexion = 0, flexion_target = 0, flexion_speed = 0;
+    double limit = 1.75, flexion_limit = 1.0;
     double widest = 0;  // the largest |wrist| ever reached
     bool hand_gone = false;
     bool housing = false;  // a part beside the palm that the wrist does not turn
+    bool forearm = false;  // a round cover about the wrist's axis: what the wrist turns, the flexion does not
+    static double step_towards(double at, double target, double step) {
+        return std::abs(target - at) <= step ? target : at + std::copysign(step, target - at);
+    }
     void advance(double dt) {
         time += dt;
-        const double step = speed * dt;
-        wrist = std::abs(target - wrist) <= step ? target : wrist + std::copysign(step, target - wrist);
+        wrist = step_towards(wrist, target, speed * dt);
+        flexion = step_towards(flexion, flexion_target, flexion_speed * dt);
         widest = std::max(widest, std::abs(wrist));
     }
 };
@@ -31,16 +37,19 @@ struct FakeWorld {
 class FakeRobot : public amb::host::Robot {
 public:
     explicit FakeRobot(FakeWorld &world) : world_(world) {}
-    std::size_t joint_count() const override { return 2; }
-    std::string joint_name(std::size_t j) const override { return j == 0 ? "neck_pan" : "wrist_pronation"; }
+    std::size_t joint_count() const override { return 3; }
+    std::string joint_name(std::size_t j) const override {
+        return j == 0 ? "neck_pan" : j == 1 ? "wrist_pronation" : "wrist_flexion";
+    }
     Status command_positions(const double *targets, const double *speeds) override {
-        if (std::abs(targets[1]) > world_.limit || targets[0] != 0.0)
+        if (std::abs(targets[1]) > world_.limit || std::abs(targets[2]) > world_.flexion_limit || targets[0] != 0.0)
             return Status::error(Status::Code::out_of_limits, "wrist_pronation: target beyond the limits");
         world_.target = targets[1], world_.speed = speeds[1];
+        world_.flexion_target = targets[2], world_.flexion_speed = speeds[2];
         return Status::ok();
     }
     Status read_positions(double *positions, double *time_s) override {
-        positions[0] = 0.0, positions[1] = world_.wrist, *time_s = world_.time;
+        positions[0] = 0.0, positions[1] = world_.wrist, positions[2] = world_.flexion, *time_s = world_.time;
         return Status::ok();
     }
     Status wait_until_settled(double) override { return Status::ok(); }
@@ -49,10 +58,24 @@ private:
     FakeWorld &world_;
 };
 
-// The hand seen at 0.7 m, turned by the wrist about an axis 8 cm behind the palm's centre.
-Eigen::Isometry3d T_cam_hand(double wrist) {
-    return amb::test::pose({1, 0, 0}, 0.35, {0.0, 0.02, 0.7}) * Eigen::Translation3d(0, 0.08, 0) *
-           Eigen::AngleAxisd(wrist, Eigen::Vector3d(0, 1, 0.1).normalized()) * Eigen::Translation3d(0, -0.08, 0);
+// The wrist's axis, in the hand's frame at the start: through a point 8 cm behind the palm's centre.
+const Eigen::Vector3d kWristAxisPoint(0, 0.08, 0);
+Eigen::Vector3d wrist_axis() { return Eigen::Vector3d(0, 1, 0.1).normalized(); }
+
+// The hand seen at 0.7 m, turned by the wrist about its axis, and flexed after it about an axis across the
+// palm's wrist end.
+Eigen::Isometry3d T_cam_hand(double wrist, double flexion = 0) {
+    return amb::test::pose({1, 0, 0}, 0.35, {0.0, 0.02, 0.7}) * Eigen::Translation3d(kWristAxisPoint) *
+           Eigen::AngleAxisd(wrist, wrist_axis()) * Eigen::Translation3d(-kWristAxisPoint) *
+           Eigen::Translation3d(0, 0.055, 0) * Eigen::AngleAxisd(flexion, Eigen::Vector3d::UnitX()) *
+           Eigen::Translation3d(0, -0.055, 0);
+}
+
+// The forearm's end: a capsule about the wrist's axis, from 1.5 to 10 cm along it from the axis point.
+amb::test::Scene forearm_scene() {
+    amb::test::Scene forearm;
+    forearm.add(amb::test::Capsule{kWristAxisPoint + 0.015 * wrist_axis(), kWristAxisPoint + 0.10 * wrist_axis(), 0.022});
+    return forearm;
 }
 
 // The housing: a ball beside the palm's wrist end, off the wrist's axis, in the hand's frame at the start,
@@ -83,15 +106,11 @@ public:
         world_.advance(1.0 / 30.0);
         amb::test::Scene scene = world_.hand_gone ? amb::test::Scene() : amb::test::hand_like_object();
         scene.add(amb::test::Plane{{0, 0, 1}, 1.2});  // a wall behind
-        rendering_ = scene.render(intrinsics(), T_cam_hand(world_.wrist) * Eigen::Isometry3d::Identity(), 0.00137, ++frames_);
-        if (world_.housing) {
-            const amb::test::Rendering still = housing_scene().render(intrinsics(), T_cam_hand(0), 0.00137, frames_);
-            for (std::size_t i = 0; i < still.depth_mm.size(); ++i)
-                if (still.depth_mm[i] > 0 && (rendering_.depth_mm[i] == 0 || still.depth_mm[i] < rendering_.depth_mm[i])) {
-                    rendering_.depth_mm[i] = still.depth_mm[i];
-                    for (int c = 0; c < 3; ++c) rendering_.rgb[3 * i + c] = still.rgb[3 * i + c];
-                }
-        }
+        rendering_ = scene.render(intrinsics(), T_cam_hand(world_.wrist, world_.flexion), 0.00137, ++frames_);
+        // Neither moves with the hand; the forearm, round about the wrist's axis, looks the same at every
+        // wrist angle.
+        if (world_.housing) overlay(housing_scene().render(intrinsics(), T_cam_hand(0), 0.00137, frames_));
+        if (world_.forearm) overlay(forearm_scene().render(intrinsics(), T_cam_hand(0), 0.00137, frames_));
         frame.depth_mm = rendering_.depth_mm.data();
         frame.rgb = rendering_.rgb.data();
         frame.width = 640, frame.height = 480, frame.time_s = world_.time, frame.index = frames_;
@@ -101,6 +120,15 @@ public:
     const amb::test::Rendering &last() const { return rendering_; }
 
 private:
+    // still's nearer pixels over the rendering.
+    void overlay(const amb::test::Rendering &still) {
+        for (std::size_t i = 0; i < still.depth_mm.size(); ++i)
+            if (still.depth_mm[i] > 0 && (rendering_.depth_mm[i] == 0 || still.depth_mm[i] < rendering_.depth_mm[i])) {
+                rendering_.depth_mm[i] = still.depth_mm[i];
+                for (int c = 0; c < 3; ++c) rendering_.rgb[3 * i + c] = still.rgb[3 * i + c];
+            }
+    }
+
     FakeWorld &world_;
     amb::test::Rendering rendering_;
     unsigned frames_ = 0;
@@ -323,6 +351,60 @@ TEST(RemoveWhatStaysBehind, TurnsTheDistalJointWithinItsLimitsAndRemovesThePartT
     const Status s = amb::host::remove_what_stays_behind(robot, camera, *t, config, report);
     EXPECT_EQ(s.code(), Status::Code::invalid_argument);
     EXPECT_NE(s.message().find("distal joint 1"), std::string::npos);
+    config.joints = {{1, -1.0, 0.3}};
+    config.wrist_turn_rad = 0.5;
+    config.wrist_joint = 7;
+    const Status no_wrist = amb::host::remove_what_stays_behind(robot, camera, *t, config, report);
+    EXPECT_EQ(no_wrist.code(), Status::Code::invalid_argument);
+    EXPECT_NE(no_wrist.message().find("wrist_turn_rad"), std::string::npos);
+}
+
+TEST(RemoveWhatStaysBehind, TurnsTheWristToShowAllRoundWhatTheWristTurnsAboutItsAxis) {
+    // The forearm, round about the wrist's axis, looks to the wrist turn as if it followed the hand: the
+    // model holds it all round. From the start's wrist angle the flexion's turns see only its front half; with
+    // the wrist turned each way they see the rest.
+    auto surfels_left_on_forearm = [](double wrist_turn_rad, int &built_on_forearm) {
+        FakeWorld world;
+        world.forearm = true;
+        FakeRobot robot(world);
+        FakeCamera camera(world);
+        auto t = tracker();
+        amb::host::BuildHandModelReport built;
+        EXPECT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, turn_config(), built));
+        const amb::test::Scene forearm = forearm_scene(), hand = amb::test::hand_like_object();
+        auto on_forearm = [&] {
+            return count_surfels_in_hand_frame(*t, [&](const Eigen::Vector3d &p) {
+                return forearm.distance_to_surface(p) < 0.003 && hand.distance_to_surface(p) > 0.005;
+            });
+        };
+        built_on_forearm = on_forearm();
+        amb::host::DistalTurnsConfig config;
+        config.joints = {{2, -1.0, 1.0}};
+        config.turn_rad = 0.35;
+        config.speed_rad_s = turn_config().speed_rad_s;
+        config.rounds = 1;
+        config.wrist_joint = 1;
+        config.wrist_limits = {-1.75, 1.75};
+        config.wrist_turn_rad = wrist_turn_rad;
+        amb::host::DistalTurnsReport report;
+        EXPECT_TRUE(amb::host::remove_what_stays_behind(robot, camera, *t, config, report));
+        EXPECT_EQ(report.lost_frames, 0);
+        EXPECT_NEAR(world.wrist, 0.0, 1e-9) << "the wrist is back";
+        EXPECT_NEAR(world.flexion, 0.0, 1e-9) << "and the flexion";
+        EXPECT_LE(world.widest, std::max(wrist_turn_rad, turn_config().turn_rad) + 1e-9);
+        return on_forearm();
+    };
+    int built_still = 0, built_turned = 0;
+    const int still = surfels_left_on_forearm(0.0, built_still);
+    const int turned = surfels_left_on_forearm(M_PI / 4, built_turned);
+    ASSERT_GT(built_still, 300) << "the forearm is in the model";
+    RecordProperty("forearm_surfels_built", std::to_string(built_still));
+    RecordProperty("forearm_surfels_left_wrist_still", std::to_string(still));
+    RecordProperty("forearm_surfels_left_wrist_turned", std::to_string(turned));
+    // Measured: 102 of 940 left with the wrist still, 20 of 941 with it turned.
+    EXPECT_GT(still, built_still / 20) << "the far side stays, unseen where it is";
+    EXPECT_LT(turned, still / 3) << turned << " of " << built_turned << " forearm surfels left, " << still
+                                 << " of " << built_still << " with the wrist still";
 }
 
 TEST(TrackHand, ReportsThePoseFrameByFrameAndLostWhenTheHandLeaves) {
@@ -332,7 +414,7 @@ TEST(TrackHand, ReportsThePoseFrameByFrameAndLostWhenTheHandLeaves) {
     auto t = tracker();
     amb::host::BuildHandModelReport report;
     ASSERT_TRUE(amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, turn_config(), report));
-    const double targets[2] = {0.0, 20 * M_PI / 180}, speeds[2] = {0.5, 0.5};
+    const double targets[3] = {0.0, 20 * M_PI / 180, 0.0}, speeds[3] = {0.5, 0.5, 0.5};
     ASSERT_TRUE(robot.command_positions(targets, speeds));
     // The hand frame the behaviours see: on the hand (the first view's centroid), the first camera's axes.
     const Eigen::Isometry3d T_model_hand(t->T_model_hand());

@@ -1,5 +1,6 @@
 // Bad CAN input files, each refused in one line that says what is wrong: pcapng blocks whose lengths wrap
-// or overflow, and candump lines with times, identifiers and remote requests candump never writes.
+// or overflow, candump lines with times, identifiers and remote requests candump never writes, and frames
+// whose length byte claims more than a frame holds.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 
 #include "can/candump_log.hpp"
 #include "can/pcapng_reader.hpp"
+#include "canopen/301/frame_decoder.hpp"
 
 namespace {
 
@@ -58,6 +60,24 @@ TEST(CandumpLog, TimesAreSecondsAndAFraction) {
         const std::string e = candump_error(std::string("(") + time + ") can0 601#40");
         EXPECT_NE(e.find("time of seconds.fraction expected"), std::string::npos) << time << ": " << e;
     }
+}
+
+TEST(CandumpLog, ATimeBeyondAnyCaptureIsRefusedAndNeverWritten) {
+    const std::string e = candump_error("(17000000000000000000.000000) can0 601#40");
+    EXPECT_NE(e.find("time out of range"), std::string::npos) << e;
+    CanFrame frame = amb::host::can::make_frame(0x601, {0x40});
+    frame.time_s = 1.7e19;
+    char line[64];
+    amb::host::can::format_candump_line(frame, "can0", line, sizeof line);
+    EXPECT_EQ(std::string(line), "(0.000000) can0 601#40");
+}
+
+TEST(FrameDecoder, ALengthBeyondEightBytesDescribesTheEightAFrameHolds) {
+    CanFrame frame = amb::host::can::make_frame(0x181, {1, 2, 3, 4, 5, 6, 7, 8});
+    frame.len = 200;
+    char text[160];
+    amb::host::canopen::describe_frame(frame, text, sizeof text);
+    EXPECT_NE(std::string(text).find("data 01 02 03 04 05 06 07 08"), std::string::npos) << text;
 }
 
 TEST(CandumpLog, IdentifiersAndRemoteRequestsAreCandumpsOwn) {

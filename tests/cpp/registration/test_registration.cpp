@@ -216,6 +216,34 @@ TEST_F(PlyFiles, VerticesWithoutAFinitePositionAreDroppedAndSurfelsRefused) {
         << s.message();
 }
 
+TEST_F(PlyFiles, SurfelsOfColoursOrCountsNoByteOrIntHoldsAreRefusedAndBytesInMemoryRead) {
+    const std::string head = "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n"
+                             "property float z\nproperty float nx\nproperty float ny\nproperty float nz\n"
+                             "property float radius\nproperty float red\nproperty float green\nproperty float blue\n"
+                             "property double confidence\nend_header\n";
+    amb::host::SurfelModelData model;
+    auto refusal = [&](const std::string &row) {
+        const amb::host::Status s = amb::host::parse_surfel_ply(head + row, "model.ply", model);
+        return s ? std::string() : s.message();
+    };
+    EXPECT_EQ(refusal("0 0 0.5 0 0 -1 0.002 200 100 50 3\n"), "");
+    ASSERT_EQ(model.size(), 1u);
+    EXPECT_EQ(model.colours, (std::vector<std::uint8_t>{200, 100, 50}));
+    EXPECT_EQ(model.confirmations, (std::vector<std::int32_t>{3}));
+    EXPECT_NE(refusal("0 0 0.5 0 0 -1 0.002 300 100 50 3\n").find("model.ply: surfel 0 has a colour outside 0..255"),
+              std::string::npos);
+    EXPECT_NE(refusal("0 0 0.5 0 0 -1 0.002 2.5 100 50 3\n").find("colour outside 0..255"), std::string::npos);
+    EXPECT_NE(refusal("0 0 0.5 0 0 -1 0.002 1 1 1 1e300\n").find("confidence that is not a count"), std::string::npos);
+    EXPECT_NE(refusal("0 0 0.5 0 0 -1 1e300 1 1 1 1\n").find("not finite"), std::string::npos)
+        << "a radius beyond a float's range";
+    EXPECT_EQ(model.size(), 0u) << "nothing of a refused model is kept";
+    PointCloud cloud;
+    ASSERT_TRUE(amb::host::parse_point_cloud_ply(
+        "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\nproperty double z\nend_header\n"
+        "1 2 3\n1e300 0 0\n", "cloud.ply", cloud));
+    EXPECT_EQ(cloud.points, (std::vector<float>{1, 2, 3})) << "a point beyond a float's range is dropped";
+}
+
 TEST_F(PlyFiles, SurfelModelsRoundTripAndAreReplacedAtomically) {
     amb::host::SurfelModelData model;
     std::mt19937 random(3);
