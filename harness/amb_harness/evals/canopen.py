@@ -7,7 +7,7 @@
   (SDO expedited and segmented, PDOs on SYNC), both over a socketpair.
 - service_decoding: for NMT, SYNC, EMCY, heartbeat, boot-up and PDO frames (which the real capture does
   not hold), [frames our decoder and python-canopen read alike, frames] over a session of our master with
-  the simulated EPOS nodes (evals/canopen_services.py); service_decoding_match: every one alike, every
+  the simulated EPOS nodes (metrics/canopen_services.py); service_decoding_match: every one alike, every
   service present.
 - fault_cases_safe / fault_cases_total and limit_violations: the fault and property tests of the C++
   suite (EposFaults.*, EposProperty.*) run and read back from GoogleTest's JSON report; a case is safe
@@ -24,7 +24,7 @@ import threading
 import time
 from pathlib import Path
 
-from amb_harness.evals import canopen_services
+from amb_harness.metrics import canopen_services
 from amb_harness.paths import BUILD, SHARED_DATA
 
 DESCRIPTION = "CANopen decoding of a real EPOS capture, python-canopen interop, fault cases, limit violations"

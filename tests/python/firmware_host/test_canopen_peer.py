@@ -70,7 +70,7 @@ def test_a_fault_case_counts_as_safe_only_when_it_ran_and_passed(build_dir, tmp_
 
 
 def test_every_service_beside_sdo_is_decoded_as_python_canopen_reads_it(build_dir, python_canopen, tmp_path):
-    from amb_harness.evals import canopen_services
+    from amb_harness.metrics import canopen_services
     log = canopen_services.session_log(tmp_path / "session.log")
     decoded = canopen_eval.decode_with_amb_host(log)
     ours = canopen_services.ours_per_frame(decoded)
