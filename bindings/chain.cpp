@@ -42,6 +42,12 @@ private:
 }  // namespace
 
 void bind_chain(::py::module_ &m) {
+    m.def("check_robot_description", [](const ::py::bytes &text, const std::string &name) {
+        host::RobotConfig robot;
+        check(host::parse_robot_config(std::string(text), name, robot));
+    }, ::py::arg("text"), ::py::arg("name"),
+       "Checks a robot description's bytes as amb-host reads them; ValueError naming the file (name) and key");
+
     m.def("behaviour_settings", [](const std::string &robot_file, const std::string &overrides) {
         host::RobotConfig robot;
         check(host::load_robot_config(robot_file, robot));

@@ -1,7 +1,8 @@
 // kinematic_model.cpp: checking a kinematic model and giving it to libcore.
 #include "kinematic_model.hpp"
 
-#include <cctype>
+#include "amb/host/robot_config.hpp"
+
 #include <cstdlib>
 #include <set>
 
@@ -16,10 +17,8 @@ Status check_model(const KinematicModel &model) {
         const ModelJoint &j = model.joints[i];
         const std::string where = "joints[" + std::to_string(i) + "] (" + j.name + ")";
         if (j.name.empty()) return bad("joints[" + std::to_string(i) + "]: the name is empty");
-        // A name goes into the URDF and the DH table's CSV as it is: no character that either would read.
-        for (const char c : j.name)
-            if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.')
-                return bad("joints[" + std::to_string(i) + "].name: letters, digits, '_', '-' and '.' only");
+        if (!is_joint_name(j.name))
+            return bad("joints[" + std::to_string(i) + "].name: letters, digits, '_', '-' and '.' only");
         if (!names.insert(j.name).second) return bad(where + ": the name is used twice");
         const int r = j.joint.robot_joint;
         if (r < 0 || r >= static_cast<int>(model.joints.size()) || driven[r])

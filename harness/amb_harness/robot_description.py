@@ -3,8 +3,10 @@ while its model is built, joints in kinematic order with their limits, encoders 
 MJCF model of the bodies, joints and geoms.
 
 The angles are the robot's own: zero is where the incremental encoder reads zero after homing. Every
-key is checked; a missing, mistyped or out-of-range value raises RobotDescriptionError naming the file
-and the key, e.g. ``bert.toml: joint[3] (shoulder_abduction).max_speed_rad_s: must be > 0, got -1``.
+key is checked by the onboard reader (amb-host's, one schema for both sides); a missing, mistyped,
+out-of-range or unknown key raises RobotDescriptionError naming the file and the key, e.g.
+``bert.toml: joint[3] (shoulder_abduction).max_speed_rad_s: must be > 0, got -1`` or
+``bert.toml: camera.fxx: unknown key (did you mean fx?)``.
 A joint is revolute unless its table says ``type = "prismatic"``; a prismatic joint's keys are in metres
 (lower_m, upper_m, max_speed_m_s, max_accel_m_s2, homing_uncertainty_m) and its encoder turns a lead
 screw (lead_m: travel per revolution of the gear's output). The MJCF must hold every joint of the TOML
@@ -111,55 +113,49 @@ def exploratory_limits(joint):
 
 
 def load_robot_description(path=None):
-    """Reads and checks a robot description (default robots/bert/bert.toml) and its MJCF."""
+    """Reads and checks a robot description (default robots/bert/bert.toml) and its MJCF. The file's schema
+    and its checks are the onboard reader's (firmware_host/src/config/robot_config.cpp, through amb_core):
+    one set of rules, one message for each fault, on both sides; here the MJCF is checked against it."""
     path = Path(path) if path is not None else DEFAULT_ROBOT
     where = _Where(path.name)
-    try:
-        with open(path, "rb") as toml_file:
-            document = tomllib.load(toml_file)
-    except OSError as error:
-        raise RobotDescriptionError(f"{path}: cannot read the robot description: {error.strerror}") from None
-    except tomllib.TOMLDecodeError as error:
-        raise RobotDescriptionError(f"{path.name}: not valid TOML: {error}") from None
-    except UnicodeDecodeError as error:
-        raise RobotDescriptionError(f"{path.name}: not UTF-8 text (byte {error.start})") from None
-    except RecursionError:
-        raise RobotDescriptionError(f"{path.name}: arrays or tables nested too deeply") from None
-
-    schema = _integer(document, "schema", where.key("schema"), minimum=1)
-    if schema != SCHEMA:
-        raise RobotDescriptionError(f"{where.key('schema')}: must be {SCHEMA}, got {schema}")
-    robot = _table(document, "robot", where.key("robot"))
-    camera_table = _table(document, "camera", where.key("camera"))
-    joint_tables = document.get("joint")
-    if not isinstance(joint_tables, list) or not joint_tables:
-        raise RobotDescriptionError(f"{where.key('joint')}: must be one or more [[joint]] tables")
-
-    model_name = _string(robot, "model", where.key("robot.model"))
-    model_path = path.parent / model_name
+    _check_onboard(path)
+    document = _read_toml(path)
+    robot, camera = document["robot"], document["camera"]
+    model_path = path.parent / robot["model"]
     if not model_path.is_file():
-        raise RobotDescriptionError(f"{where.key('robot.model')}: no such file {model_name} beside {path.name}")
-    camera = _camera(camera_table, where)
-    joints = tuple(_joint(table, index, where) for index, table in enumerate(joint_tables))
-    _check_unique(joints, "name", where)
-    _check_unique(joints, "can_node_id", where)
-    hand_body = _string(robot, "hand_body", where.key("robot.hand_body"))
-    camera_body = _string(robot, "camera_body", where.key("robot.camera_body"))
-    wrist_joint = _string(robot, "wrist_joint", where.key("robot.wrist_joint"))
-    wrist = next((joint for joint in joints if joint.name == wrist_joint), None)
-    if wrist is None:
-        raise RobotDescriptionError(f"{where.key('robot.wrist_joint')}: '{wrist_joint}' is not a joint of the file")
-    if wrist.type == PRISMATIC:
-        raise RobotDescriptionError(f"{where.key('robot.wrist_joint')}: '{wrist_joint}' is prismatic: the wrist "
-                                    "joint turns the hand")
-    start = _check_model(model_path, joints, hand_body, camera_body, where)
+        raise RobotDescriptionError(f"{where.key('robot.model')}: no such file {robot['model']} beside {path.name}")
+    joints = tuple(_joint(table) for table in document["joint"])
+    start = _check_model(model_path, joints, robot["hand_body"], robot["camera_body"], where)
     behaviours = document.get("behaviours", {})
-    if not isinstance(behaviours, dict) or not all(isinstance(t, dict) for t in behaviours.values()):
+    if not all(isinstance(t, dict) for t in behaviours.values()):
         raise RobotDescriptionError(f"{where.key('behaviours')}: must be tables, one per layer ([behaviours.find_hand], ...)")
     return RobotDescription(
-        name=_string(robot, "name", where.key("robot.name")), path=path, model_path=model_path,
-        hand_body=hand_body, camera_body=camera_body, wrist_joint=wrist_joint, camera=camera, joints=joints,
+        name=robot["name"], path=path, model_path=model_path, hand_body=robot["hand_body"],
+        camera_body=robot["camera_body"], wrist_joint=robot["wrist_joint"],
+        camera=CameraSpec(**{name: camera[name] for name in CameraSpec.__dataclass_fields__}), joints=joints,
         start_positions_rad=start, behaviours=behaviours)
+
+
+def _check_onboard(path):
+    import amb_core  # built by the first amb command that needs it
+    try:
+        text = path.read_bytes()
+    except OSError as error:
+        raise RobotDescriptionError(f"{path}: cannot read the robot description: {error.strerror}") from None
+    try:
+        amb_core.check_robot_description(text, path.name)
+    except ValueError as error:
+        raise RobotDescriptionError(str(error)) from None
+
+
+def _read_toml(path):
+    """The description as tomllib reads it (a leading UTF-8 byte order mark skipped, as the onboard reader
+    skips it); its keys and values are those the onboard reader checked."""
+    try:
+        text = path.read_bytes().decode("utf-8")
+        return tomllib.loads(text.removeprefix("\ufeff"))
+    except (UnicodeDecodeError, tomllib.TOMLDecodeError, RecursionError) as error:
+        raise RobotDescriptionError(f"{path.name}: the onboard reader took it, tomllib does not: {error}") from None
 
 
 class _Where:
@@ -172,133 +168,15 @@ class _Where:
         return f"{self.file_name}: {dotted}"
 
 
-def _table(parent, key, where):
-    value = parent.get(key)
-    if not isinstance(value, dict):
-        raise RobotDescriptionError(f"{where}: missing table" if value is None else f"{where}: must be a table")
-    return value
-
-
-def _value(table, key, where):
-    if key not in table:
-        raise RobotDescriptionError(f"{where}: missing")
-    return table[key]
-
-
-def _string(table, key, where):
-    value = _value(table, key, where)
-    if not isinstance(value, str) or not value:
-        raise RobotDescriptionError(f"{where}: must be a non-empty string, got {value!r}")
-    return value
-
-
-def _integer(table, key, where, minimum=None, maximum=None):
-    value = _value(table, key, where)
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise RobotDescriptionError(f"{where}: must be an integer, got {value!r}")
-    if minimum is not None and value < minimum:
-        raise RobotDescriptionError(f"{where}: must be >= {minimum}, got {value}")
-    if maximum is not None and value > maximum:
-        raise RobotDescriptionError(f"{where}: must be <= {maximum}, got {value}")
-    return value
-
-
-def _number(table, key, where, positive=False, non_negative=False):
-    value = _value(table, key, where)
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise RobotDescriptionError(f"{where}: must be a finite number, got {value!r}")
-    if positive and value <= 0:
-        raise RobotDescriptionError(f"{where}: must be > 0, got {value}")
-    if non_negative and value < 0:
-        raise RobotDescriptionError(f"{where}: must be >= 0, got {value}")
-    return float(value)
-
-
-def _camera(table, where):
-    def key(name):
-        return where.key(f"camera.{name}")
-    width = _integer(table, "width", key("width"), minimum=1)
-    height = _integer(table, "height", key("height"), minimum=1)
-    camera = CameraSpec(
-        width=width, height=height,
-        fx=_number(table, "fx", key("fx"), positive=True), fy=_number(table, "fy", key("fy"), positive=True),
-        cx=_number(table, "cx", key("cx")), cy=_number(table, "cy", key("cy")),
-        rate_hz=_number(table, "rate_hz", key("rate_hz"), positive=True),
-        depth_min_m=_number(table, "depth_min_m", key("depth_min_m"), positive=True),
-        depth_max_m=_number(table, "depth_max_m", key("depth_max_m"), positive=True),
-        projector_baseline_m=_number(table, "projector_baseline_m", key("projector_baseline_m"), positive=True))
-    if not 0 <= camera.cx <= width - 1:
-        raise RobotDescriptionError(f"{key('cx')}: must be inside the image [0, {width - 1}], got {camera.cx}")
-    if not 0 <= camera.cy <= height - 1:
-        raise RobotDescriptionError(f"{key('cy')}: must be inside the image [0, {height - 1}], got {camera.cy}")
-    if camera.depth_max_m <= camera.depth_min_m:
-        raise RobotDescriptionError(
-            f"{key('depth_max_m')}: must be > depth_min_m ({camera.depth_min_m}), got {camera.depth_max_m}")
-    return camera
-
-
-def _joint(table, index, where):
-    if not isinstance(table, dict):
-        raise RobotDescriptionError(f"{where.key(f'joint[{index}]')}: must be a table")
-    name = _string(table, "name", where.key(f"joint[{index}].name"))
-
-    def key(field):
-        return where.key(f"joint[{index}] ({name}).{field}")
+def _joint(table):
+    """A [[joint]] table as a JointSpec (its keys in its type's unit, UNIT_KEYS)."""
     joint_type = table.get("type", REVOLUTE)
-    if not isinstance(joint_type, str) or joint_type not in UNIT_KEYS:
-        raise RobotDescriptionError(f"{key('type')}: must be one of {sorted(UNIT_KEYS)}, got {joint_type!r}")
     names = UNIT_KEYS[joint_type]
-    _refuse_other_units(table, joint_type, key)
-    prismatic = joint_type == PRISMATIC
-    joint = JointSpec(
-        name=name, group=_string(table, "group", key("group")), type=joint_type,
-        lower_rad=_number(table, names["lower_rad"], key(names["lower_rad"])),
-        upper_rad=_number(table, names["upper_rad"], key(names["upper_rad"])),
-        max_speed_rad_s=_number(table, names["max_speed_rad_s"], key(names["max_speed_rad_s"]), positive=True),
-        max_accel_rad_s2=_number(table, names["max_accel_rad_s2"], key(names["max_accel_rad_s2"]), positive=True),
-        homing_uncertainty_rad=_number(table, names["homing_uncertainty_rad"], key(names["homing_uncertainty_rad"]),
-                                       non_negative=True),
-        encoder_counts_per_rev=_integer(table, "encoder_counts_per_rev", key("encoder_counts_per_rev"), minimum=1),
-        gear_ratio=_number(table, "gear_ratio", key("gear_ratio"), positive=True),
-        can_node_id=_integer(table, "can_node_id", key("can_node_id"), minimum=1, maximum=127),
-        lead_m=_number(table, "lead_m", key("lead_m"), positive=True) if prismatic else 0.0)
-    if not prismatic and "lead_m" in table:
-        raise RobotDescriptionError(f"{key('lead_m')}: only a prismatic joint has a lead screw")
-    lower, upper = names["lower_rad"], names["upper_rad"]
-    # Sec. 5.1.1 takes, without loss of generality, lower <= 0 <= upper: zero is inside the range.
-    if joint.lower_rad > 0:
-        raise RobotDescriptionError(
-            f"{key(lower)}: must be <= 0 (zero is inside the range), got {joint.lower_rad}")
-    if joint.upper_rad < 0:
-        raise RobotDescriptionError(
-            f"{key(upper)}: must be >= 0 (zero is inside the range), got {joint.upper_rad}")
-    if joint.upper_rad <= joint.lower_rad:
-        raise RobotDescriptionError(
-            f"{key(upper)}: must be > {lower} ({joint.lower_rad}), got {joint.upper_rad}")
-    return joint
-
-
-def _refuse_other_units(table, joint_type, key):
-    """A key in another joint type's unit (e.g. lower_rad on a prismatic joint) is an error naming it."""
-    for other_type, other_names in UNIT_KEYS.items():
-        if other_type == joint_type:
-            continue
-        for field, other in other_names.items():
-            if other in table and other != UNIT_KEYS[joint_type][field]:
-                unit = "metres" if joint_type == PRISMATIC else "radians"
-                raise RobotDescriptionError(
-                    f"{key(other)}: a {joint_type} joint's values are in {unit}: use {UNIT_KEYS[joint_type][field]}")
-
-
-def _check_unique(joints, field, where):
-    seen = {}
-    for index, joint in enumerate(joints):
-        value = getattr(joint, field)
-        if value in seen:
-            raise RobotDescriptionError(
-                f"{where.key(f'joint[{index}] ({joint.name}).{field}')}: {value!r} is already used by "
-                f"joint[{seen[value]}]")
-        seen[value] = index
+    return JointSpec(
+        name=table["name"], group=table["group"], type=joint_type,
+        **{field: float(table[key]) for field, key in names.items()},
+        encoder_counts_per_rev=table["encoder_counts_per_rev"], gear_ratio=float(table["gear_ratio"]),
+        can_node_id=table["can_node_id"], lead_m=float(table.get("lead_m", 0.0)))
 
 
 def _check_model(model_path, joints, hand_body, camera_body, where):

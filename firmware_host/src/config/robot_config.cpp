@@ -1,7 +1,9 @@
 // robot_config.cpp: reads a robot description with toml++ and checks every key the firmware uses.
 #include "amb/host/robot_config.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -25,6 +27,13 @@ JointRange JointConfig::exploratory_limits() const {
     // Sec. 5.1.1: the exploratory joint space [min(theta_low + alpha, 0), max(theta_high - alpha, 0)].
     return {std::min(limits.lower_rad + homing_uncertainty_rad, 0.0),
             std::max(limits.upper_rad - homing_uncertainty_rad, 0.0)};
+}
+
+bool is_joint_name(std::string_view name) {
+    if (name.empty()) return false;
+    for (const char c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') return false;
+    return true;
 }
 
 int RobotConfig::joint_index(std::string_view joint_name) const {
@@ -89,7 +98,43 @@ public:
                                        ", got " + std::to_string(out));
     }
 
+    // Refuses a key of t that is not among known, naming the known key it most likely meant.
+    void only_keys(const toml::table &t, const std::string &where, std::initializer_list<const char *> known) {
+        for (const auto &[key, node] : t) {
+            (void)node;
+            const std::string name(key.str());
+            if (failed()) return;
+            if (std::find_if(known.begin(), known.end(), [&](const char *k) { return name == k; }) != known.end())
+                continue;
+            const char *nearest = nullptr;
+            std::size_t best = 0;
+            for (const char *k : known) {
+                const std::size_t d = edit_distance(name, k);
+                if (!nearest || d < best) nearest = k, best = d;
+            }
+            // A suggestion only for a slip (a third of the name's letters at most), not for any key at all.
+            const bool slip = nearest && 3 * best <= std::max<std::size_t>(name.size(), 3);
+            fail(path(where, name), slip ? std::string("unknown key (did you mean ") + nearest + "?)" : "unknown key");
+        }
+    }
+
 private:
+    // Levenshtein's distance: the fewest letters inserted, removed or replaced to turn a into b.
+    static std::size_t edit_distance(const std::string &a, const std::string &b) {
+        std::vector<std::size_t> row(b.size() + 1);
+        for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+        for (std::size_t i = 1; i <= a.size(); ++i) {
+            std::size_t diagonal = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= b.size(); ++j) {
+                const std::size_t above = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+                diagonal = above;
+            }
+        }
+        return row[b.size()];
+    }
+
     static std::string path(const std::string &where, const std::string &key) {
         return where.empty() ? key : where + "." + key;
     }
@@ -117,6 +162,8 @@ bool at_most_zero(double v) { return v <= 0.0; }
 void read_robot(KeyReader &r, const toml::table &root, RobotConfig &config, std::string &wrist_name) {
     const toml::table *robot = r.table(root, "robot");
     if (!robot) return;
+    // Unknown keys first: a misspelt key is named as such, not as the right one missing.
+    r.only_keys(*robot, "robot", {"name", "model", "hand_body", "camera_body", "wrist_joint"});
     r.string(*robot, "robot", "name", config.name);
     r.string(*robot, "robot", "model", config.model);
     r.string(*robot, "robot", "hand_body", config.hand_body);
@@ -136,6 +183,8 @@ void find_wrist_joint(KeyReader &r, const std::string &wrist_name, RobotConfig &
 void read_camera(KeyReader &r, const toml::table &root, CameraConfig &camera) {
     const toml::table *t = r.table(root, "camera");
     if (!t) return;
+    r.only_keys(*t, "camera", {"width", "height", "fx", "fy", "cx", "cy", "rate_hz", "depth_min_m", "depth_max_m",
+                               "projector_baseline_m"});
     std::int64_t width = 0, height = 0;
     r.integer(*t, "camera", "width", width, 1, 1 << 16);
     r.integer(*t, "camera", "height", height, 1, 1 << 16);
@@ -196,7 +245,14 @@ void read_joint(KeyReader &r, const toml::table &t, std::size_t index, JointConf
     std::string where = "joint[" + std::to_string(index) + "]";
     r.string(t, where, "name", joint.name);
     if (r.failed()) return;
+    if (!is_joint_name(joint.name)) return r.fail(where + ".name", "letters, digits, '_', '-' and '.' only");
     where += " (" + joint.name + ")";
+    // Both units' keys are known here: refuse_other_units says what a key in the wrong unit should be.
+    const UnitKeys &revolute = unit_keys(JointType::revolute), &prismatic = unit_keys(JointType::prismatic);
+    r.only_keys(t, where, {"name", "group", "type", revolute.lower, revolute.upper, revolute.max_speed, revolute.max_accel,
+                           revolute.homing_uncertainty, prismatic.lower, prismatic.upper, prismatic.max_speed,
+                           prismatic.max_accel, prismatic.homing_uncertainty, "encoder_counts_per_rev", "gear_ratio",
+                           "lead_m", "can_node_id"});
     r.string(t, where, "group", joint.group);
     joint.type = read_joint_type(r, t, where);
     refuse_other_units(r, t, where, joint.type);
@@ -209,7 +265,10 @@ void read_joint(KeyReader &r, const toml::table &t, std::size_t index, JointConf
                std::string("must be > ") + keys.lower + ", got " + number_text(joint.limits.upper_rad));
     r.number(t, where, keys.max_speed, joint.max_speed_rad_s, positive, "> 0");
     r.number(t, where, keys.max_accel, joint.max_accel_rad_s2, positive, "> 0");
-    r.number(t, where, keys.homing_uncertainty, joint.homing_uncertainty_rad, non_negative, ">= 0");
+    // Sec. 5.1.1's exploratory space [min(lower + alpha, 0), max(upper - alpha, 0)] must leave room to move.
+    const double reach = std::max(-lower, joint.limits.upper_rad);
+    r.number(t, where, keys.homing_uncertainty, joint.homing_uncertainty_rad,
+             [reach](double v) { return v >= 0.0 && v < reach; }, ">= 0 and less than the farther limit");
     r.integer(t, where, "encoder_counts_per_rev", joint.encoder_counts_per_rev, 1, 1 << 24);
     r.number(t, where, "gear_ratio", joint.gear_ratio, positive, "> 0");
     if (joint.type == JointType::prismatic)
@@ -282,6 +341,7 @@ Status parse_robot_config(std::string_view text, const std::string &file, RobotC
                              " (the version this program reads), got " + std::to_string(schema));
     config.schema = static_cast<int>(schema);
     std::string wrist_name;
+    r.only_keys(root, "", {"schema", "robot", "camera", "joint", "behaviours"});
     read_robot(r, root, config, wrist_name);
     read_camera(r, root, config.camera);
     read_joints(r, root, config.joints);

@@ -182,7 +182,9 @@ TEST(RobotConfig, MissingKeysAreNamed) {
     EXPECT_EQ(error_of(edited("fx = 525.0\n", "")), "two.toml: camera.fx: missing");
     EXPECT_EQ(error_of(edited("gear_ratio = 160.0\n", "")), "two.toml: joint[1] (elbow).gear_ratio: missing");
     EXPECT_EQ(error_of(edited("name = \"elbow\"\n", "")), "two.toml: joint[1].name: missing");
-    EXPECT_EQ(error_of(edited("[camera]", "[kamera]")), "two.toml: camera: missing");
+    EXPECT_EQ(error_of(edited("[camera]", "[kamera]")), "two.toml: kamera: unknown key (did you mean camera?)");
+    const std::size_t robot = good.find("[robot]"), camera = good.find("[camera]");
+    EXPECT_EQ(error_of(good.substr(0, robot) + good.substr(camera)), "two.toml: robot: missing");
     EXPECT_EQ(error_of(good.substr(0, good.find("[[joint]]"))),
               "two.toml: joint: missing (at least one [[joint]] table)");
 }
@@ -193,7 +195,9 @@ TEST(RobotConfig, WrongTypesAreNamed) {
     EXPECT_EQ(error_of(edited("max_speed_rad_s = 0.6", "max_speed_rad_s = \"fast\"", "name = \"elbow\"")),
               "two.toml: joint[1] (elbow).max_speed_rad_s: must be a number, got a string");
     EXPECT_EQ(error_of(edited("name = \"two\"", "name = 2")), "two.toml: robot.name: must be a string, got an integer");
-    EXPECT_EQ(error_of(edited("[robot]", "robot = 3\n[robo]")), "two.toml: robot: must be a table, got an integer");
+    const std::size_t robot = good.find("[robot]"), camera = good.find("[camera]");
+    EXPECT_EQ(error_of(good.substr(0, robot) + "robot = 3\n" + good.substr(camera)),
+              "two.toml: robot: must be a table, got an integer");
     EXPECT_EQ(error_of(edited("can_node_id = 1", "can_node_id = true")),
               "two.toml: joint[0] (pan).can_node_id: must be an integer, got a boolean");
 }
@@ -217,7 +221,10 @@ TEST(RobotConfig, OutOfRangeValuesAreNamedWithTheValue) {
     EXPECT_EQ(error_of(edited("upper_rad = 2.3", "upper_rad = 0.0")),
               "two.toml: joint[1] (elbow).upper_rad: must be > lower_rad, got 0");
     EXPECT_EQ(error_of(edited("homing_uncertainty_rad = 0.08", "homing_uncertainty_rad = -0.01")),
-              "two.toml: joint[0] (pan).homing_uncertainty_rad: must be >= 0, got -0.01");
+              "two.toml: joint[0] (pan).homing_uncertainty_rad: must be >= 0 and less than the farther limit, got -0.01");
+    EXPECT_EQ(error_of(edited("homing_uncertainty_rad = 0.08", "homing_uncertainty_rad = 5.0")),
+              "two.toml: joint[0] (pan).homing_uncertainty_rad: must be >= 0 and less than the farther limit, got 5")
+        << "an uncertainty that leaves no exploratory range (Sec. 5.1.1)";
     EXPECT_EQ(error_of(edited("encoder_counts_per_rev = 2000", "encoder_counts_per_rev = 0")),
               "two.toml: joint[0] (pan).encoder_counts_per_rev: must be in 1..16777216, got 0");
     EXPECT_EQ(error_of(edited("gear_ratio = 100.0", "gear_ratio = nan")),
@@ -245,10 +252,20 @@ TEST(RobotConfig, JointMustBeAnArrayOfTables) {
     EXPECT_EQ(error_of(text), "two.toml: joint: must be an array of tables ([[joint]]), got an array");
 }
 
-TEST(RobotConfig, UnknownKeysAreIgnored) {
-    RobotConfig config;
-    EXPECT_TRUE(amb::host::parse_robot_config(edited("[camera]", "[simulator]\nseed = 4\n\n[camera]"), "two.toml", config)
-                    .is_ok());
+TEST(RobotConfig, UnknownKeysAreRefusedWithTheKeyMeant) {
+    EXPECT_EQ(error_of(edited("fx = ", "fxx = ")), "two.toml: camera.fxx: unknown key (did you mean fx?)");
+    EXPECT_EQ(error_of(edited("gear_ratio = 100.0", "gear_ratio = 100.0\ngear_ration = 3")),
+              "two.toml: joint[0] (pan).gear_ration: unknown key (did you mean gear_ratio?)");
+    EXPECT_EQ(error_of(edited("[camera]", "[simulator]\nseed = 4\n\n[camera]")), "two.toml: simulator: unknown key");
+    EXPECT_EQ(error_of(edited("wrist_joint = ", "wrist_join = ")),
+              "two.toml: robot.wrist_join: unknown key (did you mean wrist_joint?)");
+}
+
+TEST(RobotConfig, JointNamesAreOfWhatTheModelFilesCanHold) {
+    for (const char *name : {"a b", "a,b", "a\\nb"})
+        EXPECT_EQ(error_of(edited("name = \"pan\"", std::string("name = \"") + name + "\"")),
+                  "two.toml: joint[0].name: letters, digits, '_', '-' and '.' only")
+            << name;
 }
 
 TEST(RobotConfig, ParsesAPrismaticJointInMetres) {

@@ -56,7 +56,7 @@ def test_missing_key_names_file_and_key(robot_copy):
 
 def test_wrong_type_names_file_and_key(robot_copy):
     path = robot_copy(r"^width = 640$", 'width = "640"')
-    assert refused(path) == "bert.toml: camera.width: must be an integer, got '640'"
+    assert refused(path) == "bert.toml: camera.width: must be an integer, got a string"
 
 
 def test_out_of_range_names_file_key_and_value(robot_copy):
@@ -71,7 +71,26 @@ def test_upper_limit_below_lower_is_refused(robot_copy):
 
 def test_duplicate_can_node_is_refused(robot_copy):
     path = robot_copy(r"^can_node_id = 2$", "can_node_id = 1")
-    assert refused(path) == "bert.toml: joint[1] (neck_tilt).can_node_id: 1 is already used by joint[0]"
+    assert refused(path) == "bert.toml: joint[1] (neck_tilt).can_node_id: duplicate CAN node ID 1"
+
+
+def test_an_unknown_key_is_refused_with_the_key_it_most_likely_meant(robot_copy):
+    path = robot_copy(r"^fx = 525\.0$", "fxx = 525.0")
+    assert refused(path) == "bert.toml: camera.fxx: unknown key (did you mean fx?)"
+
+
+def test_a_homing_uncertainty_that_leaves_no_exploratory_range_is_refused(robot_copy):
+    path = robot_copy(r"^homing_uncertainty_rad = 0\.08$", "homing_uncertainty_rad = 2.0")   # neck_pan, [-1, 1]
+    assert refused(path) == ("bert.toml: joint[0] (neck_pan).homing_uncertainty_rad: must be >= 0 and less than "
+                             "the farther limit, got 2")
+
+
+def test_the_onboard_reader_and_this_one_agree_on_what_they_take(robot_copy):
+    # Each was refused by one reader and taken by the other: a principal point on the last pixel's half and a
+    # UTF-8 byte order mark. Both readers take both now, being one.
+    path = robot_copy(r"^cx = 319\.5$", "cx = 639.5")
+    path.write_bytes(b"\xef\xbb\xbf" + path.read_bytes())
+    assert load_robot_description(path).camera.cx == 639.5
 
 
 def test_joint_missing_from_the_mjcf_is_refused(robot_copy):
@@ -155,8 +174,8 @@ def test_the_rail_needs_its_lead(rail_copy):
 
 def test_an_unknown_type_is_refused(rail_copy):
     path = rail_copy(r'^type = "prismatic"$', 'type = "linear"')
-    assert refused(path) == ("bert_rail.toml: joint[0] (shoulder_rail).type: must be one of ['prismatic', "
-                             "'revolute'], got 'linear'")
+    assert refused(path) == ('bert_rail.toml: joint[0] (shoulder_rail).type: must be "revolute" or "prismatic", '
+                             'got "linear"')
 
 
 def test_a_slide_described_as_revolute_is_refused_saying_its_type(rail_copy):

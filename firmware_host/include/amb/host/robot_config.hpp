@@ -83,11 +83,16 @@ struct RobotConfig {
     int joint_index(std::string_view joint_name) const;
 };
 
+// A joint's name goes into files other programs read (the DH table's CSV, the URDF) as it is: letters,
+// digits, '_', '-' and '.' only.
+bool is_joint_name(std::string_view name);
+
 // The schema version this loader reads.
 inline constexpr int robot_config_schema = 1;
 
 // Reads and checks a robot description. On failure config is left unspecified and the status
-// (invalid_argument, or io_error when the file cannot be read) says what is wrong and where.
+// (invalid_argument, or io_error when the file cannot be read) says what is wrong and where. A key the
+// schema does not know is refused too, with the known key it most likely meant.
 Status load_robot_config(const std::string &path, RobotConfig &config);
 
 // The same from text already in memory; file names the text in messages.
