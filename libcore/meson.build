@@ -38,6 +38,7 @@ libcore_sources = files(
   'src/flow/grey.cpp',
   'src/flow/sad_kernel_dispatch.cpp',
   'src/flow/sad_search_avx2.cpp',
+  'src/flow/sad_search_neon.cpp',
   'src/flow/sad_search_scalar.cpp',
   'src/flow/sad_search_sse2.cpp',
   'src/flow/subpixel.cpp',

@@ -2,11 +2,11 @@
 
 amb_say() { printf 'amb: %s\n' "$*" >&2; }
 
-# Installs the Debian packages of setup/debian-packages.txt that are missing (as root), or names the exact
-# command to run and stops.
+# Installs the Debian packages of a list (setup/debian-packages.txt unless one is given) that are missing
+# (as root), or names the exact command to run and stops.
 amb_ensure_debian_packages() {
-    local wanted missing=()
-    mapfile -t wanted < <(grep -v '^\s*#' "$AMB_ROOT/setup/debian-packages.txt" | awk 'NF {print $1}')
+    local list="${1:-$AMB_ROOT/setup/debian-packages.txt}" wanted missing=()
+    mapfile -t wanted < <(grep -v '^\s*#' "$list" | awk 'NF {print $1}')
     local pkg
     for pkg in "${wanted[@]}"; do
         dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")

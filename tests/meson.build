@@ -1,5 +1,13 @@
 # C++ unit tests (GoogleTest), run by `meson test`. Each area adds its sources to its own list.
 gtest_dep = dependency('gtest', main: true, required: get_option('tests'))
+if gtest_dep.found() and meson.is_cross_build()
+  # A cross build compiles GoogleTest from the build machine's sources (cross/*.ini): once, into an archive,
+  # not into every test program, and so that, as with the system's libgtest_main.a, a program with a main()
+  # of its own does not get gtest's.
+  gtest_from_source = static_library('gtest_from_source', dependencies: gtest_dep)
+  gtest_dep = declare_dependency(link_with: gtest_from_source,
+    dependencies: gtest_dep.partial_dependency(compile_args: true, includes: true, link_args: true))
+endif
 if gtest_dep.found()
   allocation_counter = static_library('allocation_counter', 'support/allocation_counter.cpp',
     dependencies: [eigen_dep])
@@ -35,13 +43,17 @@ if gtest_dep.found()
     dependencies: [host_registration_dep, libcore_dep, gtest_dep])
   test('registration', registration_tests, protocol: 'gtest', timeout: 300)
 
-  # firmware_host/behaviours: BuildHandModel and TrackHand over a fake robot and camera.
-  hand_behaviour_tests = executable('hand_model_behaviour_tests',
-    'cpp/libcore/cloud/synthetic_depth.cpp',
-    'cpp/behaviours/test_build_hand_model.cpp',
-    include_directories: include_directories('cpp/libcore/cloud'),
-    dependencies: [host_behaviours_dep, libcore_dep, gtest_dep])
-  test('hand_model_behaviours', hand_behaviour_tests, protocol: 'gtest', timeout: 300)
+  # firmware_host/behaviours: BuildHandModel and TrackHand over a fake robot and camera. Not in a cross
+  # build: under qemu-user it runs for more than half an hour (about 70 s natively); libcore_hand_model
+  # runs the ICP and surfel steps beneath it there.
+  if not meson.is_cross_build()
+    hand_behaviour_tests = executable('hand_model_behaviour_tests',
+      'cpp/libcore/cloud/synthetic_depth.cpp',
+      'cpp/behaviours/test_build_hand_model.cpp',
+      include_directories: include_directories('cpp/libcore/cloud'),
+      dependencies: [host_behaviours_dep, libcore_dep, gtest_dep])
+    test('hand_model_behaviours', hand_behaviour_tests, protocol: 'gtest', timeout: 300)
+  endif
 
   # Run by amb bench icp: counts the allocations of HandTracker's tracking and merging on the bench's frames.
   executable('hand_tracker_allocations',

@@ -2,7 +2,9 @@
 that was skipped with its reason. With CI=true a skip for anything the project installs fails the run
 (amb_harness.skips says which skips a CI run allows). --sanitize builds the C++ (libcore, firmware_host,
 amb-host and the unit tests, not the Python module) in build-sanitize/ with AddressSanitizer and
-UndefinedBehaviorSanitizer and runs the C++ unit tests there, any sanitizer report failing its test."""
+UndefinedBehaviorSanitizer and runs the C++ unit tests there, any sanitizer report failing its test. --cross
+ARCH cross-compiles libcore and firmware_host without the optional features (cross/ARCH.ini) in build-ARCH/,
+installing the toolchain and qemu-user first, and runs their unit tests under qemu-user."""
 import os
 import subprocess
 import sys
@@ -13,6 +15,7 @@ from amb_harness.build import build_environment, ensure_built, run as run_build_
 from amb_harness.paths import BUILD, ROOT
 from amb_harness.skips import ci_failures, read_skips
 
+CROSS_ARCHITECTURES = ("aarch64", "armhf")
 HELP = "build everything, run the C++ unit tests (GoogleTest via meson test) and pytest, list what was skipped"
 
 
@@ -21,6 +24,9 @@ def add_arguments(parser):
     parser.add_argument("--python-only", action="store_true", help="run only pytest")
     parser.add_argument("--sanitize", action="store_true",
                         help="build the C++ with ASan and UBSan in build-sanitize/ and run its unit tests there")
+    parser.add_argument("--cross", choices=CROSS_ARCHITECTURES, metavar="ARCH",
+                        help="cross-compile libcore and firmware_host for ARCH (aarch64 or armhf) in build-ARCH/ "
+                             "and run their unit tests under qemu-user")
     parser.add_argument("pytest_args", nargs="*",
                         help="extra arguments for pytest (after --); test paths among them run instead of tests/python")
 
@@ -47,9 +53,38 @@ def run_sanitized():
     return 1 if code else 0
 
 
+# Under qemu-user the tests run several times slower than natively.
+CROSS_TIMEOUT_MULTIPLIER = 10
+
+
+def run_cross(architecture):
+    """libcore and firmware_host cross-compiled for an ARM architecture, their unit tests run under qemu-user."""
+    packages = ROOT / "setup" / f"debian-packages-{architecture}.txt"
+    # bootstrap.sh installs the list, or names the command to run and fails, saying so itself.
+    if subprocess.run(["bash", "-c", 'source "$AMB_ROOT/setup/bootstrap.sh" && amb_ensure_debian_packages "$1"',
+                       "bootstrap", str(packages)], env={**os.environ, "AMB_ROOT": str(ROOT)}).returncode:
+        return 1
+    build = ROOT / f"build-{architecture}"
+    if not (build / "build.ninja").exists():
+        print(f"amb: configuring the {architecture} cross build in {build.name}/", file=sys.stderr)
+        run_build_step([sys.executable, "-m", "mesonbuild.mesonmain", "setup", str(build), str(ROOT),
+                        "--cross-file", str(ROOT / "cross" / f"{architecture}.ini")])
+    print(f"amb: compiling for {architecture} in {build.name}/", file=sys.stderr)
+    run_build_step([sys.executable, "-m", "mesonbuild.mesonmain", "compile", "-C", str(build)])
+    print(f"amb: C++ unit tests for {architecture} under qemu-user", file=sys.stderr)
+    code = subprocess.run([sys.executable, "-m", "mesonbuild.mesonmain", "test", "-C", str(build),
+                           "--print-errorlogs", "--num-processes", "2",
+                           "--timeout-multiplier", str(CROSS_TIMEOUT_MULTIPLIER)], env=build_environment()).returncode
+    print(f"amb: all {architecture} tests passed" if code == 0 else f"amb: FAILED: {architecture} C++ unit tests",
+          file=sys.stderr)
+    return 1 if code else 0
+
+
 def run(args):
     if args.sanitize:
         return run_sanitized()
+    if args.cross:
+        return run_cross(args.cross)
     ensure_built()
     failed, skips = [], []
     with tempfile.TemporaryDirectory() as folder:

@@ -50,7 +50,8 @@ typedef enum amb_flow_kernel {
     AMB_FLOW_KERNEL_AUTO = 0,   /* the fastest this CPU supports */
     AMB_FLOW_KERNEL_SCALAR = 1, /* the reference */
     AMB_FLOW_KERNEL_SSE2 = 2,   /* psadbw, x86-64 */
-    AMB_FLOW_KERNEL_AVX2 = 3    /* mpsadbw, x86-64 CPUs with AVX2 */
+    AMB_FLOW_KERNEL_AVX2 = 3,   /* mpsadbw, x86-64 CPUs with AVX2 */
+    AMB_FLOW_KERNEL_NEON = 4    /* vabd and vpadal, aarch64 and ARMv7 CPUs with NEON */
 } amb_flow_kernel;
 
 /* Sub-pixel refinement of the SAD minimum, separately in x and y from the costs at -1, 0, +1. */
@@ -62,7 +63,7 @@ typedef enum amb_flow_subpixel {
 
 /* 1 when the kernel can run on this CPU (AUTO and SCALAR always can). */
 int amb_flow_kernel_available(amb_flow_kernel kernel);
-/* "scalar", "sse2", "avx2" ("auto" for AUTO, "unknown" otherwise). */
+/* "scalar", "sse2", "avx2", "neon" ("auto" for AUTO, "unknown" otherwise). */
 const char *amb_flow_kernel_name(amb_flow_kernel kernel);
 
 #define AMB_FLOW_BLOCK_SIZE 8  /* blocks are 8x8 pixels */

@@ -36,7 +36,7 @@ int BlockFlow::check_config(const Config &c, ErrorText &why) {
                         AMB_FLOW_BLOCK_SIZE, AMB_FLOW_BLOCK_SIZE, kMaxSide, kMaxSide);
     if (c.radius < 1 || c.radius > AMB_FLOW_MAX_RADIUS)
         return why.fail(AMB_E_INVALID_ARGUMENT, "radius %d must be within 1..%d", c.radius, AMB_FLOW_MAX_RADIUS);
-    if (stored_int(c.kernel) < AMB_FLOW_KERNEL_AUTO || stored_int(c.kernel) > AMB_FLOW_KERNEL_AVX2)
+    if (stored_int(c.kernel) < AMB_FLOW_KERNEL_AUTO || stored_int(c.kernel) > AMB_FLOW_KERNEL_NEON)
         return why.fail(AMB_E_INVALID_ARGUMENT, "kernel %d is not an amb_flow_kernel", stored_int(c.kernel));
     if (!flow::kernel_available(c.kernel))
         return why.fail(AMB_E_INVALID_ARGUMENT, "kernel %s cannot run on this CPU", amb_flow_kernel_name(c.kernel));

@@ -40,6 +40,8 @@ BlockMatch search_block_scalar(const SadSearch &search, std::uint16_t *costs);
 BlockMatch search_block_sse2(const SadSearch &search, std::uint16_t *costs);
 // mpsadbw: eight consecutive displacements per instruction and 128-bit lane.
 BlockMatch search_block_avx2(const SadSearch &search, std::uint16_t *costs);
+// vabd and vpadal: 16 consecutive displacements per eight loads of each row.
+BlockMatch search_block_neon(const SadSearch &search, std::uint16_t *costs);
 
 // The key by which SIMD kernels select: (sad << 16) | rank, unique per candidate, ordered as the
 // tie-break; a candidate that may not be chosen gets the largest key.

@@ -18,7 +18,8 @@ using amb::test::random_image;
 std::vector<std::vector<amb_block_motion>> motions_by_kernel(const GreyImage &first, const GreyImage &second, int radius,
                                                              amb_flow_subpixel subpixel, std::vector<std::string> *names) {
     std::vector<std::vector<amb_block_motion>> all;
-    for (amb_flow_kernel kernel : {AMB_FLOW_KERNEL_SCALAR, AMB_FLOW_KERNEL_SSE2, AMB_FLOW_KERNEL_AVX2}) {
+    for (amb_flow_kernel kernel :
+         {AMB_FLOW_KERNEL_SCALAR, AMB_FLOW_KERNEL_SSE2, AMB_FLOW_KERNEL_AVX2, AMB_FLOW_KERNEL_NEON}) {
         if (!amb_flow_kernel_available(kernel)) continue;
         FlowInMemory flow(flow_config(first.width, first.height, radius, kernel, subpixel));
         EXPECT_EQ(flow.status, AMB_OK);
@@ -62,14 +63,34 @@ GreyImage few_levels(int width, int height, std::uint32_t seed, int levels) {
     return image;
 }
 
-TEST(SadKernels, SimdPathsExistOnX86) {
+TEST(SadKernels, SimdPathsExistWhereEveryCpuHasThemAndNowhereElse) {
 #if defined(__x86_64__)
     EXPECT_TRUE(amb_flow_kernel_available(AMB_FLOW_KERNEL_SSE2));
+    EXPECT_FALSE(amb_flow_kernel_available(AMB_FLOW_KERNEL_NEON));
+    if (!amb_flow_kernel_available(AMB_FLOW_KERNEL_AVX2))
+        std::printf("note: this CPU has no AVX2; the AVX2 kernel is not compared here\n");
+#elif defined(__aarch64__)
+    EXPECT_TRUE(amb_flow_kernel_available(AMB_FLOW_KERNEL_NEON));
+#elif defined(__arm__)
+    if (!amb_flow_kernel_available(AMB_FLOW_KERNEL_NEON))
+        std::printf("note: this CPU has no NEON; the NEON kernel is not compared here\n");
+#endif
+#if !defined(__x86_64__)
+    EXPECT_FALSE(amb_flow_kernel_available(AMB_FLOW_KERNEL_SSE2));
+    EXPECT_FALSE(amb_flow_kernel_available(AMB_FLOW_KERNEL_AVX2));
 #endif
     EXPECT_TRUE(amb_flow_kernel_available(AMB_FLOW_KERNEL_SCALAR));
     EXPECT_FALSE(amb_flow_kernel_available(static_cast<amb_flow_kernel>(7)));
-    if (!amb_flow_kernel_available(AMB_FLOW_KERNEL_AVX2))
-        std::printf("note: this CPU has no AVX2; the AVX2 kernel is not compared here\n");
+}
+
+TEST(SadKernels, AutoPicksTheFastestAvailable) {
+    const amb_flow_kernel fastest = amb_flow_kernel_available(AMB_FLOW_KERNEL_AVX2)   ? AMB_FLOW_KERNEL_AVX2
+                                    : amb_flow_kernel_available(AMB_FLOW_KERNEL_SSE2) ? AMB_FLOW_KERNEL_SSE2
+                                    : amb_flow_kernel_available(AMB_FLOW_KERNEL_NEON) ? AMB_FLOW_KERNEL_NEON
+                                                                                      : AMB_FLOW_KERNEL_SCALAR;
+    FlowInMemory flow(flow_config(64, 48, 8, AMB_FLOW_KERNEL_AUTO));
+    ASSERT_EQ(flow.status, AMB_OK);
+    EXPECT_EQ(amb_block_flow_kernel(flow.handle), fastest) << amb_flow_kernel_name(amb_block_flow_kernel(flow.handle));
 }
 
 TEST(SadKernels, MatchTheReferenceOnUnrelatedRandomImagesForEveryRadius) {
