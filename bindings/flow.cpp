@@ -24,9 +24,10 @@ amb_grey_image grey_view(const GreyArray &image) {
 }
 
 amb_flow_kernel kernel_named(const std::string &name) {
-    for (amb_flow_kernel k : {AMB_FLOW_KERNEL_AUTO, AMB_FLOW_KERNEL_SCALAR, AMB_FLOW_KERNEL_SSE2, AMB_FLOW_KERNEL_AVX2})
+    for (amb_flow_kernel k : {AMB_FLOW_KERNEL_AUTO, AMB_FLOW_KERNEL_SCALAR, AMB_FLOW_KERNEL_SSE2, AMB_FLOW_KERNEL_AVX2,
+                              AMB_FLOW_KERNEL_NEON})
         if (name == amb_flow_kernel_name(k)) return k;
-    throw ::py::value_error("kernel '" + name + "' is not one of auto, scalar, sse2, avx2");
+    throw ::py::value_error("kernel '" + name + "' is not one of auto, scalar, sse2, avx2, neon");
 }
 
 amb_flow_subpixel subpixel_named(const std::string &name) {
@@ -189,7 +190,7 @@ private:
 void bind_flow(::py::module_ &m) {
     PYBIND11_NUMPY_DTYPE(amb_block_motion, dx, dy, search_dx, search_dy, sad);
     m.def("flow_kernel_available", [](const std::string &name) { return amb_flow_kernel_available(kernel_named(name)) != 0; },
-          ::py::arg("kernel"), "whether the block-flow kernel (auto, scalar, sse2, avx2) runs on this CPU");
+          ::py::arg("kernel"), "whether the block-flow kernel (auto, scalar, sse2, avx2, neon) runs on this CPU");
 
     m.def("grey_from_rgb", [](::py::array_t<std::uint8_t, ::py::array::c_style | ::py::array::forcecast> rgb) {
         if (rgb.ndim() != 3 || rgb.shape(2) != 3) throw ::py::value_error("rgb must be a (height, width, 3) uint8 array");

@@ -59,7 +59,7 @@ Status CentreHand::run(Robot &robot, Camera &camera, CentringResult &result, con
         }
         pass.step = centring_step(input);
         std::vector<double> targets = positions;
-        for (std::size_t i = 0; i < config_.jacobian.joints.size(); ++i) targets[config_.jacobian.joints[i]] += pass.step.step_rad[i];
+        for (std::size_t i = 0; i < config_.jacobian.joints.size(); ++i) targets[config_.jacobian.joints[i]] = pass.step.target_rad[i];
         for (std::size_t j = 0; j < targets.size(); ++j)
             if (!config_.jacobian.limits[j].contains(targets[j]))
                 return Status::error(Status::Code::out_of_limits, "centre hand: the step would take " + robot.joint_name(j) +

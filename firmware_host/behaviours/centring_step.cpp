@@ -6,6 +6,18 @@
 
 namespace amb::host {
 
+namespace {
+
+// The targets the step leads to, each clamped to its limits.
+CentringStepResult &with_targets(const CentringStepInput &in, CentringStepResult &out) {
+    out.target_rad.resize(out.step_rad.size());
+    for (std::size_t j = 0; j < out.step_rad.size(); ++j)
+        out.target_rad[j] = std::clamp(in.positions[j] + out.step_rad[j], in.limits[j].lower_rad, in.limits[j].upper_rad);
+    return out;
+}
+
+}  // namespace
+
 CentringStepResult centring_step(const CentringStepInput &in) {
     const std::size_t n = in.positions.size();
     CentringStepResult out;
@@ -59,7 +71,7 @@ CentringStepResult centring_step(const CentringStepInput &in) {
             const double excess = std::max(in.limits[j].lower_rad - target, target - in.limits[j].upper_rad);
             if (excess > worst_excess) worst_excess = excess, worst = j;
         }
-        if (worst == n) return out;
+        if (worst == n) return with_targets(in, out);
         out.limited = true;
         fixed[worst] = true;
         out.step_rad[worst] = std::clamp(in.positions[worst] + out.step_rad[worst], in.limits[worst].lower_rad,
@@ -69,7 +81,7 @@ CentringStepResult centring_step(const CentringStepInput &in) {
     for (std::size_t j = 0; j < n; ++j)
         out.step_rad[j] = std::clamp(in.positions[j] + out.step_rad[j], in.limits[j].lower_rad, in.limits[j].upper_rad) -
                           in.positions[j];
-    return out;
+    return with_targets(in, out);
 }
 
 }  // namespace amb::host

@@ -17,7 +17,9 @@ struct CentringStepInput {
 };
 
 struct CentringStepResult {
-    std::vector<double> step_rad;     // delta_theta, n values; positions + step lies within the limits
+    std::vector<double> step_rad;     // delta_theta, n values
+    std::vector<double> target_rad;   // positions + step, clamped: within the limits exactly (positions + step
+                                      // itself can round one bit past a limit the step was cut to)
     bool limited = false;             // a limit or max_step_rad shortened the step of Eq. 4.7
 };
 

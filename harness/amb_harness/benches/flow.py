@@ -35,7 +35,7 @@ DESCRIPTION = "block-matching flow ms/frame per kernel (640x480, R = 8) against 
 
 OPENCV_REQUIREMENT = "opencv-python-headless==4.14.0.94"
 WIDTH, HEIGHT, RADIUS = 640, 480, 8
-KERNELS = ("scalar", "sse2", "avx2")
+KERNELS = ("scalar", "sse2", "avx2", "neon")
 REPETITIONS = 7
 PUSHES_PER_REPETITION = 20
 ACCURACY_MOTION = {"turn_deg": 1.0, "shift_px": (2.4, -1.3)}

@@ -28,7 +28,7 @@ def amb_test(tmp_path, ci):
     env = dict(os.environ, PYTHONPATH=str(tmp_path), CI="true" if ci else "false")
     return subprocess.run([sys.executable, "-m", "amb_harness", "test", "--python-only", "--", "-p", "break_amb_core",
                            "-p", "no:cacheprovider", "tests/python/libcore/test_bindings.py",
-                           "tests/python/firmware_host/test_repeatability.py::test_fewer_than_two_repetitions_are_refused"],
+                           "tests/python/evals/test_hand_model_metrics.py::test_distance_to_a_disc_is_along_its_normal_inside_and_to_its_rim_outside"],
                           cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
 
 

@@ -7,7 +7,7 @@ from scipy import ndimage
 amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
 
 RADIUS = 8
-KERNELS = [k for k in ("scalar", "sse2", "avx2") if amb_core.flow_kernel_available(k)]
+KERNELS = [k for k in ("scalar", "sse2", "avx2", "neon") if amb_core.flow_kernel_available(k)]
 
 
 def texture(grey):

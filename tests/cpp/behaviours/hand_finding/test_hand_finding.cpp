@@ -197,7 +197,8 @@ TEST(CentringStep, NeverLeavesTheLimitsAndStillUsesTheFreeJoints) {
         in.max_step_rad = 0.3;
         const auto out = amb::host::centring_step(in);
         for (int j = 0; j < 4; ++j) {
-            ASSERT_TRUE(in.limits[j].contains(in.positions[j] + out.step_rad[j])) << "trial " << trial << " joint " << j;
+            ASSERT_TRUE(in.limits[j].contains(out.target_rad[j])) << "trial " << trial << " joint " << j;
+            ASSERT_NEAR(out.target_rad[j], in.positions[j] + out.step_rad[j], 1e-12);
             ASSERT_LE(std::abs(out.step_rad[j]), 0.3 + 1e-12);
         }
     }
