@@ -12,6 +12,7 @@ import subprocess
 import sys
 import time
 
+from amb_harness.argument_types import at_least_one
 from amb_harness.build import build_environment, ensure_debian_packages, run as run_build_step
 from amb_harness.paths import ROBOTS, ROOT, SHARED_DATA
 
@@ -35,19 +36,8 @@ MAX_INPUT_BYTES = 65536  # longer seeds (the bunny scans) are cut to this: their
 
 def add_arguments(parser):
     parser.add_argument("targets", nargs="*", metavar="TARGET", help=f"targets to run (default: all of {', '.join(TARGETS)})")
-    parser.add_argument("--seconds", type=_positive_seconds, default=60, help="time of new inputs per target (default 60)")
+    parser.add_argument("--seconds", type=at_least_one, default=60, help="seconds of new inputs per target (default 60)")
     parser.add_argument("--json", action="store_true", help="one JSON line per target on standard output")
-
-
-def _positive_seconds(text):
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        import argparse
-        raise argparse.ArgumentTypeError(f"'{text}' is not a whole number of seconds >= 1")
-    return value
 
 
 def run(args):

@@ -7,7 +7,6 @@ neighbours, libcore's solvers for the steps): point-to-plane (the target's norma
 has them, estimated from neighbours otherwise) or Eq. 5.2's point-to-point. --init takes 16 numbers,
 row-major; --json ends the output with {"name": "register", "metrics": {...}}.
 """
-import argparse
 import json
 import math
 import sys
@@ -15,30 +14,12 @@ from pathlib import Path
 
 import numpy as np
 
+from amb_harness.argument_types import at_least_one, positive_number
+
 HELP = "register two clouds (PLY, PCD or depth PNGs) with kd-tree ICP"
 
 PCD_TYPES = {("F", 4): "<f4", ("F", 8): "<f8", ("U", 1): "u1", ("U", 2): "<u2", ("U", 4): "<u4", ("I", 1): "i1",
              ("I", 2): "<i2", ("I", 4): "<i4"}
-
-
-def positive_number(text):
-    try:
-        value = float(text)
-    except ValueError:
-        value = math.nan
-    if not (math.isfinite(value) and value > 0):
-        raise argparse.ArgumentTypeError(f"a positive number is needed, got '{text}'")
-    return value
-
-
-def at_least_one(text):
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"a whole number of at least 1 is needed, got '{text}'")
-    return value
 
 
 def numbers(text, count, option):
