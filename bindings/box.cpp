@@ -103,6 +103,7 @@ void bind_box(::py::module_ &m) {
     ::py::class_<PyBoxModel>(m, "BoxModel", "the articulated model of a flat-pack box (Sec. 6.4.1)")
         .def(::py::init<int, int, int, double>(), ::py::arg("max_edge_points") = 1024, ::py::arg("max_hinges") = 16,
              ::py::arg("max_interior_samples") = 400, ::py::arg("exterior_sample_distance_m") = 0.01)
+        .def_property_readonly("memory_bytes", &PyBoxModel::memory_bytes, "its libcore memory (bytes_required)")
         .def(
             "set_outline",
             [](PyBoxModel &self, const DoubleArray &points) {
@@ -187,6 +188,7 @@ void bind_box(::py::module_ &m) {
              ::py::arg("search_distance_m") = 0.025, ::py::arg("subpixel_edges") = true, ::py::arg("lam") = 0.3,
              ::py::arg("eta") = 1.5, ::py::arg("max_evaluations") = 2000, ::py::arg("pyramid_levels") = 3,
              ::py::arg("max_candidates") = 10)
+        .def_property_readonly("memory_bytes", &PyBoxTracker::memory_bytes, "its libcore memory (bytes_required)")
         .def("clear_colour", [](PyBoxTracker &self) { amb_box_tracker_clear_colour(self.handle()); })
         .def(
             "learn_colour",

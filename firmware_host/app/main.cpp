@@ -10,7 +10,7 @@ namespace amb::host::app {
 namespace {
 
 constexpr Command commands[] = {
-    {"config", "check FILE", "check a robot description (TOML) and print its joints", run_config},
+    {"config", "check FILE | memory FILE [--json]", "check a robot description (TOML) and print its joints, or the memory its chain takes", run_config},
     {"can", "decode|sim-epos|probe ...", "CAN and CANopen tools (amb-host can --help)", run_can},
     {"model", "check|export MODEL.json", "check a kinematic model; write its URDF and DH table", run_model},
 #ifdef AMB_HOST_WITH_OPENNI2

@@ -16,6 +16,12 @@ Status CentreHand::create(const CentreHandConfig &config, std::unique_ptr<Centre
     return Status::ok();
 }
 
+std::vector<ComponentMemory> CentreHand::memory() const {
+    std::vector<ComponentMemory> memory = locate_->memory();
+    for (const ComponentMemory &m : build_jacobian_->memory()) memory.push_back(m);
+    return memory;
+}
+
 Status CentreHand::run(Robot &robot, Camera &camera, CentringResult &result, const HandLocation *located) {
     result = CentringResult();
     const amb_intrinsics &k = config_.jacobian.camera;

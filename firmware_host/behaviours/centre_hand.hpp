@@ -42,6 +42,8 @@ public:
     // located: the hand's location at the robot's current pose when it is known already (the chain's
     // find_hand layer); otherwise the loop starts with LocateHandWithWave, as Algorithm 1 does.
     Status run(Robot &robot, Camera &camera, CentringResult &result, const HandLocation *located = nullptr);
+    // Its libcore components' memory: its own wave episode's and the Jacobian's template tracker.
+    std::vector<ComponentMemory> memory() const;
 
 private:
     explicit CentreHand(const CentreHandConfig &config) : config_(config) {}

@@ -100,6 +100,8 @@ public:
     // The pose the next track() starts from (a prediction, or a known pose).
     void set_pose(const Eigen::Matrix4d &T_cam_model) { T_cam_model_ = T_cam_model; }
     int merges() const { return merges_; }
+    // Its libcore components' memory.
+    std::vector<ComponentMemory> memory() const { return {cloud_.footprint, icp_.footprint, model_.footprint}; }
 
 private:
     explicit HandTracker(const HandTrackerConfig &config) : config_(config) {}

@@ -55,13 +55,10 @@ Status IdentifyKinematics::make(const IdentifyKinematicsConfig &config, const st
     made->config_ = config;
     made->initial_ = initial_readings;
     const amb_axis_fit_config fit_config{config.max_poses_per_sweep, config.min_rotation_rad, 1};
-    char why[AMB_ERROR_TEXT_BYTES];
-    if (amb_axis_fit_check_config(&fit_config, why, sizeof why) != AMB_OK) return invalid(std::string("axis fit: ") + why);
-    const std::size_t bytes = amb_axis_fit_bytes_required(&fit_config);
-    made->fit_memory_ = {std::aligned_alloc(AMB_ALIGNMENT, (bytes + AMB_ALIGNMENT - 1) / AMB_ALIGNMENT * AMB_ALIGNMENT),
-                         std::free};
-    if (amb_axis_fit_init(made->fit_memory_.get(), bytes, &fit_config, &made->fit_) != AMB_OK)
-        return Status::error(Status::Code::fault, "amb_axis_fit_init refused its own configuration");
+    if (Status s = made->fit_.create(fit_config, amb_axis_fit_check_config, amb_axis_fit_bytes_required,
+                                     amb_axis_fit_init, "axis fit");
+        !s)
+        return s;
     made->axes_.resize(config.joints.size());
     out = std::move(made);
     return Status::ok();
@@ -87,7 +84,7 @@ void IdentifyKinematics::fail(const std::string &message) {
 }
 
 void IdentifyKinematics::start_sweep(Command &command) {
-    amb_axis_fit_reset(fit_);
+    amb_axis_fit_reset(fit_.handle);
     sweep_poses_ = 0;
     seen_in_phase_ = false;
     phase_ = Phase::up;
@@ -122,8 +119,8 @@ bool IdentifyKinematics::observe(const HandObservation &hand, const std::vector<
     const double reading = readings[joint_];
     // Only converged alignments are measured with: those just before the tracker loses the hand are not.
     if (hand.converged) {
-        if (amb_axis_fit_add(fit_, hand.T_cam_hand.data(), reading) != AMB_OK) {
-            fail(config_.joints[joint_].name + ": " + amb_axis_fit_last_error(fit_));
+        if (amb_axis_fit_add(fit_.handle, hand.T_cam_hand.data(), reading) != AMB_OK) {
+            fail(config_.joints[joint_].name + ": " + amb_axis_fit_last_error(fit_.handle));
             return false;
         }
         if (sweep_poses_ == 0 || reading < lowest_reading_) {
@@ -189,8 +186,8 @@ bool IdentifyKinematics::finish_sweep() {
         std::snprintf(text, sizeof text, "the hand was tracked over %.3f of its readings, %.3f needed", id.reading_span,
                       span_needed);
         problem = text;
-    } else if (amb_axis_fit_solve(fit_, reference_point, &id.fit) != AMB_OK) {
-        problem = amb_axis_fit_last_error(fit_);
+    } else if (amb_axis_fit_solve(fit_.handle, reference_point, &id.fit) != AMB_OK) {
+        problem = amb_axis_fit_last_error(fit_.handle);
     } else if (std::fabs(id.fit.motion_per_reading - 1.0) > config_.max_gain_error) {
         // Sec. 5.1.5: a measured angle that differs too much from the commanded one is measured again.
         char text[96];

@@ -28,6 +28,7 @@
 #include "amb/host/robot.hpp"
 #include "amb/host/robot_config.hpp"
 #include "hand_pose_source.hpp"
+#include "libcore_component.hpp"
 #include "models/kinematic_model.hpp"
 
 namespace amb::host {
@@ -85,6 +86,8 @@ public:
     const std::vector<JointIdentification> &joints() const { return identified_; }
     // The command that returns every joint to its initial reading.
     Command home_command() const;
+    // Its libcore components' memory.
+    std::vector<ComponentMemory> memory() const { return {fit_.footprint}; }
 
 private:
     enum class Phase { reference, up, down, home };
@@ -113,8 +116,7 @@ private:
     double lowest_reading_ = 0.0, highest_reading_ = 0.0;
     int sweep_poses_ = 0;
     bool seen_in_phase_ = false;  // the hand was tracked since the sweep last turned
-    std::unique_ptr<void, void (*)(void *)> fit_memory_{nullptr, nullptr};
-    amb_axis_fit *fit_ = nullptr;
+    LibcoreComponent<amb_axis_fit> fit_;
     std::vector<JointIdentification> identified_;
     std::vector<amb_joint> axes_;  // robot order
     KinematicModel model_;

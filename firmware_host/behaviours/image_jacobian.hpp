@@ -42,6 +42,8 @@ public:
     static Status create(const ImageJacobianConfig &config, std::unique_ptr<BuildJacobian> &out);
     // Measures J from the robot's current pose, where `hand` (from LocateHandWithWave) was seen.
     Status build(Robot &robot, Camera &camera, const HandLocation &hand, ImageJacobian &jacobian);
+    // Its libcore components' memory.
+    std::vector<ComponentMemory> memory() const { return {tracker_.footprint}; }
 
 private:
     explicit BuildJacobian(const ImageJacobianConfig &config) : config_(config) {}

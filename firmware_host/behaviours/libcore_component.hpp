@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "amb/amb.h"
 #include "amb/host/status.hpp"
@@ -16,10 +17,17 @@ struct FreeAligned {
     void operator()(void *memory) const { std::free(memory); }
 };
 
+// What one component of a behaviour holds: its name and its bytes_required (amb-host config memory).
+struct ComponentMemory {
+    std::string component;
+    std::size_t bytes = 0;
+};
+
 template <class Handle>
 struct LibcoreComponent {
     std::unique_ptr<void, FreeAligned> memory;
     Handle *handle = nullptr;
+    ComponentMemory footprint;  // its bytes_required, once created
 
     // Checks config, sizes and initialises the component; `what` names it in the message of a failure.
     template <class Config, class Check, class Bytes, class Init>
@@ -33,6 +41,7 @@ struct LibcoreComponent {
         const int status = init(memory.get(), bytes, &config, &handle);
         if (status != AMB_OK)
             return Status::error(Status::Code::fault, std::string(what) + ": init failed: " + amb_status_name(status));
+        footprint = {what, bytes};
         return Status::ok();
     }
 };

@@ -53,6 +53,8 @@ class LocateHandWithWave {
 public:
     static Status create(const LocateHandConfig &config, std::unique_ptr<LocateHandWithWave> &out);
     Status locate(Robot &robot, Camera &camera, HandLocation &location);
+    // Its libcore components' memory.
+    std::vector<ComponentMemory> memory() const { return episode_->memory(); }
 
 private:
     explicit LocateHandWithWave(const LocateHandConfig &config) : config_(config) {}

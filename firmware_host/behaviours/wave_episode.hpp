@@ -64,6 +64,8 @@ public:
     // Plays one episode from the robot's current pose and detects. The wrist's wave is centred where the
     // wrist is, or moved inwards to fit within its limits.
     Status run(Robot &robot, Camera &camera, const WaveMotion &motion, WaveEpisodeResult &result);
+    // Its libcore components' memory.
+    std::vector<ComponentMemory> memory() const { return {flow_.footprint, wave_.footprint}; }
 
 private:
     explicit WaveEpisode(const WaveEpisodeConfig &config) : config_(config) {}

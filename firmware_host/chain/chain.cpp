@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include <sys/resource.h>
+
 #include "layer_configs.hpp"
 #include "layers.hpp"
 
@@ -63,6 +65,12 @@ std::string robot_text(const RobotConfig &robot) {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The process's peak resident set so far (Linux gives ru_maxrss in KiB), 0 when it cannot be read.
+std::uint64_t peak_resident_bytes() {
+    rusage usage{};
+    return getrusage(RUSAGE_SELF, &usage) == 0 ? static_cast<std::uint64_t>(usage.ru_maxrss) * 1024u : 0u;
 }
 
 // Moves every joint to readings (a finished layer's end, before the next layer runs after --resume).
@@ -172,6 +180,7 @@ Status run_chain(Robot &robot, Camera &camera, const RobotConfig &robot_config, 
         record.robot_start_s = robot_start;
         record.robot_time_s = robot_end - robot_start;
         record.wall_time_s = seconds_since(wall_start);
+        record.peak_rss_bytes = peak_resident_bytes();
         record.figures["frames"] = monitored.frames();
         record.ok = ran.is_ok();
         if (!ran) record.reason = ran.message();

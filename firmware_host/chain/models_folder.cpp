@@ -58,8 +58,8 @@ nlohmann::json record_json(const LayerRecord &r) {
     return {{"layer", r.layer},         {"status", r.ok ? "ok" : "failed"}, {"reused", r.reused},
             {"reason", r.reason},       {"figures", r.figures},             {"robot_start_s", r.robot_start_s},
             {"robot_time_s", r.robot_time_s},
-            {"wall_time_s", r.wall_time_s}, {"inputs", r.inputs},           {"outputs", r.outputs},
-            {"readings", r.readings}};
+            {"wall_time_s", r.wall_time_s}, {"peak_rss_bytes", r.peak_rss_bytes},
+            {"inputs", r.inputs},       {"outputs", r.outputs},             {"readings", r.readings}};
 }
 
 Status record_from_json(const nlohmann::json &j, const std::string &where, LayerRecord &r) {
@@ -77,6 +77,7 @@ Status record_from_json(const nlohmann::json &j, const std::string &where, Layer
         r.robot_start_s = j.at("robot_start_s").get<double>();
         r.robot_time_s = j.at("robot_time_s").get<double>();
         r.wall_time_s = j.at("wall_time_s").get<double>();
+        r.peak_rss_bytes = j.value("peak_rss_bytes", std::uint64_t{0});
         r.inputs = j.at("inputs").get<std::string>();
         r.outputs = j.at("outputs").get<std::map<std::string, std::string>>();
         r.readings = j.at("readings").get<std::vector<double>>();

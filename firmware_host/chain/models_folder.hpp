@@ -30,6 +30,9 @@ struct LayerRecord {
     double robot_start_s = 0.0;       // the robot's clock when the layer started
     double robot_time_s = 0.0;        // on the robot's clock
     double wall_time_s = 0.0;
+    // The peak resident memory of the process running the chain by the layer's end (getrusage; amb-host's,
+    // or Python's through the bindings); 0 in a record from before it was kept.
+    std::uint64_t peak_rss_bytes = 0;
     std::string inputs;               // digest
     std::map<std::string, std::string> outputs;  // file name -> digest
     std::vector<double> readings;     // the joints at the layer's end

@@ -27,7 +27,8 @@ def run(command, env=None, **kwargs):
 
 def ensure_debian_packages(package_list):
     """Installs what package_list (a setup/ list) names and this machine lacks, as ./amb installs its own
-    list (setup/bootstrap.sh), for commands that need more than the default build (amb fuzz)."""
+    list (setup/bootstrap.sh), for commands that need more than the default build (amb fuzz, amb test --cross,
+    amb bench footprint)."""
     run(["bash", "-c", 'source "$AMB_ROOT/setup/bootstrap.sh" && amb_ensure_debian_packages "$1"', "bash",
          str(package_list)], env={**build_environment(), "AMB_ROOT": str(ROOT)})
 

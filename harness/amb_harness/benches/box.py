@@ -146,9 +146,10 @@ def time_frames(session, frames, start, options):
             float(np.mean(evaluations)))
 
 
-def allocations(session, frames, start, planar, full):
+def allocations(session, frames, start, planar, full, prefix=()):
     """(prepare, planar track, full track) allocations per frame counted in C++, or Nones without the
-    program; planar and full: the steps' options."""
+    program; planar and full: the steps' options; prefix: a command the program runs under (amb bench
+    footprint's callgrind)."""
     if not ALLOCATION_COUNTER.exists():
         print(f"amb bench box: {ALLOCATION_COUNTER} is not built (GoogleTest or OpenCV missing?)", file=sys.stderr)
         return None, None, None
@@ -164,7 +165,7 @@ def allocations(session, frames, start, planar, full):
         lines += [" ".join(str(v) for v in track_options_record(step)) for step in (planar, full)]
         scene = Path(scratch) / "scene.txt"
         scene.write_text("\n".join(lines) + "\n")
-        run = subprocess.run([str(ALLOCATION_COUNTER), str(scene)], capture_output=True, text=True)
+        run = subprocess.run([*prefix, str(ALLOCATION_COUNTER), str(scene)], capture_output=True, text=True)
         if run.returncode != 0:
             raise SystemExit(f"amb bench box: {ALLOCATION_COUNTER.name} failed: {run.stderr.strip()}")
         counted = json.loads(run.stdout)

@@ -83,15 +83,16 @@ def time_dis(dis, frames):
     return (time.perf_counter() - start) / PUSHES_PER_REPETITION * 1e3
 
 
-def allocations_per_frame(frames, kernel, subpixel):
-    """Allocations per push counted in C++, or None when the counting program was not built."""
+def allocations_per_frame(frames, kernel, subpixel, prefix=()):
+    """Allocations per push counted in C++, or None when the counting program was not built; prefix: a
+    command the program runs under (amb bench footprint's callgrind)."""
     if not ALLOCATION_COUNTER.exists():
         print(f"amb bench flow: {ALLOCATION_COUNTER} is not built (GoogleTest missing?)", file=sys.stderr)
         return None
     with tempfile.TemporaryDirectory() as scratch:
         raw = Path(scratch) / "frames.raw"
         raw.write_bytes(b"".join(frames[i % 2].tobytes() for i in range(PUSHES_PER_REPETITION)))
-        out = subprocess.run([str(ALLOCATION_COUNTER), str(raw), str(WIDTH), str(HEIGHT), str(RADIUS), kernel, subpixel],
+        out = subprocess.run([*prefix, str(ALLOCATION_COUNTER), str(raw), str(WIDTH), str(HEIGHT), str(RADIUS), kernel, subpixel],
                              check=True, capture_output=True, text=True).stdout
     counted = json.loads(out)
     return counted["allocations"] / counted["frames"]

@@ -193,9 +193,10 @@ def hand_mask(tracker, shape):
     return mask
 
 
-def allocations(robot_file, models, saved, frames, guesses, scratch):
+def allocations(robot_file, models, saved, frames, guesses, scratch, prefix=()):
     """Allocations per frame of HandTracker::track with colour (and of HandTracker::merge), counted in C++
-    with the tracker the chain left in models; None without the program."""
+    with the tracker the chain left in models; None without the program; prefix: a command the program runs
+    under (amb bench footprint's callgrind)."""
     import amb_core
     if not ALLOCATION_COUNTER.exists():
         print(f"amb bench icp: {ALLOCATION_COUNTER} is not built (GoogleTest missing?)", file=sys.stderr)
@@ -210,7 +211,7 @@ def allocations(robot_file, models, saved, frames, guesses, scratch):
             out.write(np.ascontiguousarray(frame.depth_mm, np.uint16).tobytes())
             out.write(np.ascontiguousarray(frame.rgb, np.uint8).tobytes())
             out.write(np.ascontiguousarray(guess, np.float64).tobytes())
-    counted = json.loads(subprocess.run([str(ALLOCATION_COUNTER), str(robot_file), str(models), str(model_path),
+    counted = json.loads(subprocess.run([*prefix, str(ALLOCATION_COUNTER), str(robot_file), str(models), str(model_path),
                                          str(frames_path)], check=True, capture_output=True, text=True).stdout)
     return counted["allocations"] / counted["frames"], counted["merge_allocations"] / counted["frames"]
 

@@ -11,7 +11,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from amb_harness.build import build_environment, ensure_built, run as run_build_step
+from amb_harness.build import build_environment, ensure_built, ensure_debian_packages, run as run_build_step
 from amb_harness.paths import BUILD, ROOT
 from amb_harness.skips import ci_failures, read_skips
 
@@ -43,7 +43,9 @@ def run_sanitized():
         print(f"amb: configuring the sanitizer build in {SANITIZE_BUILD.name}/", file=sys.stderr)
         run_build_step([sys.executable, "-m", "mesonbuild.mesonmain", "setup", str(SANITIZE_BUILD), str(ROOT),
                         "-Db_sanitize=address,undefined", "-Db_lundef=false", "-Dpython=disabled",
-                        "-Dbuildtype=debugoptimized"])
+                        # -O2 with line tables only (-g1): reports name file and line, and the build takes
+                        # far less time than with full debug information.
+                        "-Dbuildtype=plain", "-Doptimization=2", "-Dc_args=-g1", "-Dcpp_args=-g1"])
     run_build_step([sys.executable, "-m", "mesonbuild.mesonmain", "compile", "-C", str(SANITIZE_BUILD)])
     print("amb: C++ unit tests under AddressSanitizer and UndefinedBehaviorSanitizer", file=sys.stderr)
     code = subprocess.run([sys.executable, "-m", "mesonbuild.mesonmain", "test", "-C", str(SANITIZE_BUILD),
@@ -59,11 +61,7 @@ CROSS_TIMEOUT_MULTIPLIER = 10
 
 def run_cross(architecture):
     """libcore and firmware_host cross-compiled for an ARM architecture, their unit tests run under qemu-user."""
-    packages = ROOT / "setup" / f"debian-packages-{architecture}.txt"
-    # bootstrap.sh installs the list, or names the command to run and fails, saying so itself.
-    if subprocess.run(["bash", "-c", 'source "$AMB_ROOT/setup/bootstrap.sh" && amb_ensure_debian_packages "$1"',
-                       "bootstrap", str(packages)], env={**os.environ, "AMB_ROOT": str(ROOT)}).returncode:
-        return 1
+    ensure_debian_packages(ROOT / "setup" / f"debian-packages-{architecture}.txt")
     build = ROOT / f"build-{architecture}"
     if not (build / "build.ninja").exists():
         print(f"amb: configuring the {architecture} cross build in {build.name}/", file=sys.stderr)

@@ -162,7 +162,9 @@ const char *amb_wave_last_error(const amb_wave *wave);
 /* Starts a detection episode: forgets the motion recorded so far. */
 void amb_wave_begin(amb_wave *wave);
 /* Appends one frame of motion (blocks_x * blocks_y, row-major) that took place at time_s (the midpoint of
- * the two frames' times). AMB_E_CAPACITY after max_frames, the episode unchanged. */
+ * the two frames' times). The motion is kept to 1/256 pixel, so each component must be finite and within
+ * 127.99 px (AMB_E_INVALID_ARGUMENT otherwise). AMB_E_CAPACITY after max_frames; the episode is unchanged
+ * by a refused frame. */
 int amb_wave_add_motion(amb_wave *wave, const amb_block_motion *motions, int32_t count, double time_s);
 int32_t amb_wave_frames(const amb_wave *wave);
 

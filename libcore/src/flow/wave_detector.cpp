@@ -14,6 +14,11 @@ constexpr std::int32_t kMaxFrames = 1 << 16;
 // correlation is reported as 0 rather than as noise divided by nearly nothing.
 constexpr double kStillSpread = 1e-4;
 constexpr std::int32_t kMaxSmoothingFrames = 31;
+// A motion is stored in 1/kMotionUnitsPerPx pixel (wave_detector.hpp), so it is at most this many pixels.
+constexpr double kMotionUnitsPerPx = 256.0;
+constexpr double kMaxMotionPx = 32767.0 / kMotionUnitsPerPx;
+
+std::int16_t stored_motion(float px) { return static_cast<std::int16_t>(std::lround(px * kMotionUnitsPerPx)); }
 
 }  // namespace
 
@@ -38,8 +43,8 @@ int WaveDetector::check_config(const Config &c, ErrorText &why) {
 void WaveDetector::lay_out(MemoryLayout &layout, const Config &c, WaveDetector *self) {
     const std::size_t blocks = static_cast<std::size_t>(c.blocks_x) * static_cast<std::size_t>(c.blocks_y);
     const std::size_t frames = static_cast<std::size_t>(c.max_frames);
-    float *motion_x = layout.take<float>(blocks * frames);
-    float *motion_y = layout.take<float>(blocks * frames);
+    std::int16_t *motion_x = layout.take<std::int16_t>(blocks * frames);
+    std::int16_t *motion_y = layout.take<std::int16_t>(blocks * frames);
     double *times = layout.take<double>(frames);
     float *signals = layout.take<float>(static_cast<std::size_t>(c.max_delays) * frames);
     float *ncc_x = layout.take<float>(blocks);
@@ -81,10 +86,14 @@ int WaveDetector::add_motion(const amb_block_motion *motions, std::int32_t count
     if (!std::isfinite(time_s)) return error_.fail(AMB_E_INVALID_ARGUMENT, "time_s is not finite");
     if (frames_ >= config_.max_frames)
         return error_.fail(AMB_E_CAPACITY, "the episode is full: max_frames %d", config_.max_frames);
+    for (std::int32_t b = 0; b < blocks_; ++b)
+        if (!(std::abs(motions[b].dx) <= kMaxMotionPx) || !(std::abs(motions[b].dy) <= kMaxMotionPx))
+            return error_.fail(AMB_E_INVALID_ARGUMENT, "block %d moves (%g, %g) px: a motion must be finite and within %g px",
+                               b, motions[b].dx, motions[b].dy, kMaxMotionPx);
     const std::size_t stride = static_cast<std::size_t>(config_.max_frames);
     for (std::int32_t b = 0; b < blocks_; ++b) {
-        motion_x_[b * stride + frames_] = motions[b].dx;
-        motion_y_[b * stride + frames_] = motions[b].dy;
+        motion_x_[b * stride + frames_] = stored_motion(motions[b].dx);
+        motion_y_[b * stride + frames_] = stored_motion(motions[b].dy);
     }
     times_[frames_] = time_s;
     ++frames_;
@@ -130,17 +139,16 @@ void WaveDetector::build_delayed_signals(const amb_wave_signal &s) {
     }
 }
 
-// The running mean over the frames i - h .. i + h that exist (h = smoothing_frames / 2), by a running sum
-// in double so that it does not drift.
-const float *WaveDetector::prepared(const float *series) {
+// The running mean over the frames i - h .. i + h that exist (h = smoothing_frames / 2; h = 0 is the series
+// itself), by a running sum of the stored integers, which cannot drift.
+const float *WaveDetector::prepared(const std::int16_t *series) {
     const std::int32_t h = config_.smoothing_frames / 2;
-    if (h == 0) return series;
-    double sum = 0.0;
+    std::int64_t sum = 0;
     std::int32_t first = 0, end = 0;  // the window [first, end)
     for (std::int32_t i = 0; i < frames_; ++i) {
         for (; end < std::min(frames_, i + h + 1); ++end) sum += series[end];
         for (; first < i - h; ++first) sum -= series[first];
-        smoothed_[i] = static_cast<float>(sum / (end - first));
+        smoothed_[i] = static_cast<float>(static_cast<double>(sum) / (kMotionUnitsPerPx * (end - first)));
     }
     return smoothed_;
 }

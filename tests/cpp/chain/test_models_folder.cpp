@@ -51,6 +51,7 @@ LayerRecord finished(ModelsFolder &folder) {
     record.figures = {{"frames", 363}};
     record.robot_start_s = 10.5;
     record.robot_time_s = 24.3;
+    record.peak_rss_bytes = 31940608;
     record.inputs = amb::host::digest("inputs");
     record.readings = {0.1, -0.2};
     EXPECT_TRUE(folder.write("hand_model.json", "{}\n", record));
@@ -71,6 +72,7 @@ TEST(ModelsFolder, RecordsAreWrittenAndReadBackWhenResumed) {
     EXPECT_TRUE(back.ok);
     EXPECT_EQ(back.figures["frames"], 363);
     EXPECT_DOUBLE_EQ(back.robot_start_s, 10.5);
+    EXPECT_EQ(back.peak_rss_bytes, 31940608u);
     EXPECT_EQ(back.outputs, record.outputs);
     EXPECT_EQ(back.readings, record.readings);
     EXPECT_TRUE(again.intact(back));

@@ -55,6 +55,9 @@ def test_the_models_folder_holds_every_layers_files_and_its_record(hand_run):
         for name in record["outputs"]:
             assert (folder / name).is_file(), name
         assert record["robot_time_s"] > 0 and len(record["readings"]) == 9
+    # The peak resident set of the process running the chain, at each layer's end, only grows.
+    peaks = [json.loads(line)["peak_rss_bytes"] for line in lines]
+    assert 0 < peaks[0] <= peaks[1] <= peaks[2]
     import amb_core
     surfels = amb_core.read_surfel_ply(str(folder / "hand_model.ply"))
     assert len(surfels["radii"]) == hand_run.records["hand_model"]["figures"]["surfels"]

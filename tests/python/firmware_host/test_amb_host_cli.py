@@ -1,4 +1,6 @@
-"""amb-host as a user runs it: --help, --version, and config check on good and bad robot descriptions."""
+"""amb-host as a user runs it: --help, --version, config check on good and bad robot descriptions, and
+config memory."""
+import json
 import subprocess
 
 import pytest
@@ -38,6 +40,49 @@ def test_config_check_summarises_the_bert_description(amb_host, repo_root):
     assert elbow[3:5] == ["revolute", "rad"]
     # limits 0..2.3, exploratory [min(0 + 0.08, 0), max(2.3 - 0.08, 0)] (Sec. 5.1.1)
     assert [float(v) for v in elbow[6:10]] == [0.0, 2.3, 0.0, 2.22]
+
+
+def memory_report(amb_host, path):
+    result = run(amb_host, "config", "memory", path, "--json")
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout)
+
+
+def test_config_memory_lists_each_layers_libcore_components(amb_host, repo_root):
+    report = memory_report(amb_host, repo_root / "robots" / "bert" / "bert.toml")
+    layers = {layer["layer"]: layer for layer in report["layers"]}
+    assert list(layers) == ["find_hand", "centre", "hand_model", "kinematics"]
+    assert [c["component"] for c in layers["hand_model"]["components"]] == ["depth cloud", "ICP", "surfel model"]
+    assert [c["component"] for c in layers["centre"]["components"]] == ["block flow", "wave detector", "template tracker"]
+    for layer in report["layers"]:
+        assert layer["bytes"] == sum(c["bytes_required"] for c in layer["components"]) > 0
+    assert report["arena_bytes_total"] == sum(layer["bytes"] for layer in report["layers"])
+    assert report["arena_bytes_largest_layer"] == max(layer["bytes"] for layer in report["layers"])
+
+
+def test_config_memory_holds_each_block_motion_in_four_bytes(amb_host, repo_root, tmp_path):
+    """The wave detector's episode (12 s) holds every block's x and y motion per frame in int16: halving the
+    camera's rate takes 180 frames of 80 x 60 blocks x 4 bytes from it, and each frame's time (8 bytes),
+    delayed signals (64 delays x 4 bytes) and smoothed series (4 bytes), to within the arrays' alignment."""
+    bert = repo_root / "robots" / "bert" / "bert.toml"
+    text = bert.read_text()
+    assert "rate_hz = 30.0" in text
+    slower = tmp_path / "bert.toml"
+    slower.write_text(text.replace("rate_hz = 30.0", "rate_hz = 15.0").replace('model = "', f'model = "{bert.parent}/'))
+    wave = [{c["component"]: c["bytes_required"] for c in memory_report(amb_host, path)["layers"][0]["components"]}
+            for path in (bert, slower)]
+    assert wave[0]["block flow"] == wave[1]["block flow"]
+    expected = 180 * (80 * 60 * 4 + 8 + 64 * 4 + 4)
+    assert abs(wave[0]["wave detector"] - wave[1]["wave detector"] - expected) <= 16 * 64
+
+
+def test_config_memory_refuses_a_description_without_behaviours(amb_host, repo_root, tmp_path):
+    text = (repo_root / "robots" / "bert" / "bert.toml").read_text()
+    bare = tmp_path / "bare.toml"
+    bare.write_text(text[:text.index("[behaviours")])
+    result = run(amb_host, "config", "memory", bare)
+    assert result.returncode == 1
+    assert "no [behaviours] tables" in result.stderr
 
 
 @pytest.mark.parametrize("robot", ["bert", "bert_rail", "ur5", "iiwa14"])

@@ -1,7 +1,8 @@
 // wave_detector.hpp: the detection episode of Sec. 4.2.1 (Eq. 4.1-4.5, Fig. 4.2, Fig. 4.3).
 //
 // An episode stores each block's x and y motion, frame by frame, block-major so that a block's series is
-// contiguous. Detection builds the delayed input signals once (zero-mean, unit-norm), correlates every
+// contiguous, in 1/256 pixel as int16: half the memory of floats (an episode of 12 s at 30 Hz and 640x480
+// holds 3.5 M of them), exact for the integer flow and finer than any sub-pixel refinement of it. Detection builds the delayed input signals once (zero-mean, unit-norm), correlates every
 // block's two series (optionally smoothed by a running mean) with each of them, and labels the connected
 // sets of blocks that match.
 #pragma once
@@ -40,8 +41,8 @@ public:
 private:
     int check_signal(const amb_wave_signal &signal);
     void build_delayed_signals(const amb_wave_signal &signal);
-    // The series of one block's motion as correlated: itself, or its running mean (into smoothed_).
-    const float *prepared(const float *series);
+    // The series of one block's motion as correlated, in pixels: itself, or its running mean (in smoothed_).
+    const float *prepared(const std::int16_t *series);
     // Root of the summed squared deviations of a series from its mean.
     double spread(const float *series) const;
     // Eq. 4.5 between a series and delayed signal `delay`; 0 for a series that did not move.
@@ -54,7 +55,7 @@ private:
     std::int32_t blocks_;
     std::int32_t frames_ = 0;
     std::int32_t components_ = 0;
-    float *motion_x_ = nullptr, *motion_y_ = nullptr;  // blocks * max_frames, block-major
+    std::int16_t *motion_x_ = nullptr, *motion_y_ = nullptr;  // blocks * max_frames, block-major, 1/256 px
     double *times_ = nullptr;                          // max_frames
     float *signals_ = nullptr;                         // max_delays * max_frames, normalised delayed inputs
     float *ncc_x_ = nullptr, *ncc_y_ = nullptr;

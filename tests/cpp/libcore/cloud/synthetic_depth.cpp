@@ -22,10 +22,10 @@ double hit_sphere(const Sphere &s, const Eigen::Vector3d &dir, Eigen::Vector3d &
     return t;
 }
 
-// Slab test in the box frame (the ray starts at the camera, outside the box).
-double hit_box(const OrientedBox &b, const Eigen::Isometry3d &T_cam_box, const Eigen::Vector3d &dir,
-               Eigen::Vector3d &normal) {
-    const Eigen::Isometry3d T_box_cam = T_cam_box.inverse();
+// Slab test in the box frame (the ray starts at the camera, outside the box); T_box_cam is the inverse of
+// T_cam_box.
+double hit_box(const OrientedBox &b, const Eigen::Isometry3d &T_cam_box, const Eigen::Isometry3d &T_box_cam,
+               const Eigen::Vector3d &dir, Eigen::Vector3d &normal) {
     const Eigen::Vector3d o = T_box_cam.translation(), d = T_box_cam.linear() * dir;
     double t_near = -kNoHit, t_far = kNoHit;
     int axis = -1;
@@ -46,10 +46,10 @@ double hit_box(const OrientedBox &b, const Eigen::Isometry3d &T_cam_box, const E
     return t_near;
 }
 
-double hit_capsule(const Capsule &c, const Eigen::Vector3d &dir, Eigen::Vector3d &normal) {
+// axis is the unit direction from a to b, length their distance.
+double hit_capsule(const Capsule &c, const Eigen::Vector3d &axis, double length, const Eigen::Vector3d &dir,
+                   Eigen::Vector3d &normal) {
     // The infinite cylinder: |(t dir - a) x axis| = r, then the caps as spheres at a and b.
-    const Eigen::Vector3d axis = (c.b - c.a).normalized();
-    const double length = (c.b - c.a).norm();
     double best = kNoHit;
     const Eigen::Vector3d d_perp = dir - dir.dot(axis) * axis, a_perp = -c.a + c.a.dot(axis) * axis;
     const double qa = d_perp.squaredNorm(), qb = 2 * d_perp.dot(a_perp), qc = a_perp.squaredNorm() - c.radius * c.radius;
@@ -80,6 +80,29 @@ double hit_plane(const Plane &p, const Eigen::Vector3d &dir, Eigen::Vector3d &no
     return t;
 }
 
+// A primitive in the camera frame with what its ray tests need of it computed once per rendering, and the
+// sphere that bounds it: a ray that passes outside that sphere cannot hit it (planes are unbounded).
+struct CameraPrimitive {
+    int kind;
+    Sphere sphere;
+    OrientedBox box;
+    Eigen::Isometry3d T_cam_box, T_box_cam;
+    Plane plane;
+    Capsule capsule;
+    Eigen::Vector3d capsule_axis;
+    double capsule_length;
+    Eigen::Vector3d bound_centre;
+    double bound_radius;
+};
+
+// True when the ray t dir (dir a unit vector) passes farther than the bounding radius from the bounding
+// centre; a relative margin keeps the test from refusing a grazing hit to rounding.
+bool misses_bound(const CameraPrimitive &p, const Eigen::Vector3d &dir) {
+    if (p.kind == 2) return false;
+    const double along = dir.dot(p.bound_centre);
+    return p.bound_centre.squaredNorm() - along * along > p.bound_radius * p.bound_radius * (1.0 + 1e-6) + 1e-12;
+}
+
 }  // namespace
 
 void Scene::add(const Sphere &s, const Eigen::Vector3i &colour) { primitives_.push_back({0, s, {}, {}, {}, colour}); }
@@ -90,18 +113,31 @@ void Scene::add(const Capsule &c, const Eigen::Vector3i &colour) { primitives_.p
 Rendering Scene::render(const amb_intrinsics &k, const Eigen::Isometry3d &T_cam_object, double noise_sigma_m,
                         unsigned seed) const {
     // Every primitive in the camera frame.
-    std::vector<Primitive> in_camera = primitives_;
-    std::vector<Eigen::Isometry3d> box_poses(primitives_.size());
+    std::vector<CameraPrimitive> in_camera(primitives_.size());
     for (std::size_t i = 0; i < in_camera.size(); ++i) {
-        Primitive &p = in_camera[i];
-        if (p.kind == 0) p.sphere.centre = T_cam_object * p.sphere.centre;
-        if (p.kind == 1) box_poses[i] = T_cam_object * p.box.T_object_box;
+        const Primitive &q = primitives_[i];
+        CameraPrimitive &p = in_camera[i];
+        p.kind = q.kind, p.box = q.box, p.plane = q.plane;
+        if (p.kind == 0) {
+            p.sphere = {T_cam_object * q.sphere.centre, q.sphere.radius};
+            p.bound_centre = p.sphere.centre, p.bound_radius = p.sphere.radius;
+        }
+        if (p.kind == 1) {
+            p.T_cam_box = T_cam_object * q.box.T_object_box, p.T_box_cam = p.T_cam_box.inverse();
+            p.bound_centre = p.T_cam_box.translation(), p.bound_radius = q.box.half_size.norm();
+        }
         if (p.kind == 2) {
-            const Eigen::Vector3d n = T_cam_object.linear() * p.plane.normal;
-            p.plane.offset = p.plane.offset + n.dot(T_cam_object.translation());
+            const Eigen::Vector3d n = T_cam_object.linear() * q.plane.normal;
+            p.plane.offset = q.plane.offset + n.dot(T_cam_object.translation());
             p.plane.normal = n;
         }
-        if (p.kind == 3) p.capsule.a = T_cam_object * p.capsule.a, p.capsule.b = T_cam_object * p.capsule.b;
+        if (p.kind == 3) {
+            p.capsule = {T_cam_object * q.capsule.a, T_cam_object * q.capsule.b, q.capsule.radius};
+            p.capsule_axis = (p.capsule.b - p.capsule.a).normalized();
+            p.capsule_length = (p.capsule.b - p.capsule.a).norm();
+            p.bound_centre = 0.5 * (p.capsule.a + p.capsule.b);
+            p.bound_radius = 0.5 * p.capsule_length + p.capsule.radius;
+        }
     }
     Rendering r;
     r.width = k.width, r.height = k.height;
@@ -117,15 +153,16 @@ Rendering Scene::render(const amb_intrinsics &k, const Eigen::Isometry3d &T_cam_
         for (int u = 0; u < k.width; ++u) {
             const Eigen::Vector3d dir = Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0).normalized();
             double best = kNoHit;
-            Eigen::Vector3d best_normal;
+            Eigen::Vector3d best_normal = Eigen::Vector3d::Zero();
             int best_index = -1;
             for (std::size_t i = 0; i < in_camera.size(); ++i) {
-                const Primitive &p = in_camera[i];
+                const CameraPrimitive &p = in_camera[i];
+                if (misses_bound(p, dir)) continue;
                 Eigen::Vector3d n;
                 const double t = p.kind == 0   ? hit_sphere(p.sphere, dir, n)
-                                 : p.kind == 1 ? hit_box(p.box, box_poses[i], dir, n)
+                                 : p.kind == 1 ? hit_box(p.box, p.T_cam_box, p.T_box_cam, dir, n)
                                  : p.kind == 2 ? hit_plane(p.plane, dir, n)
-                                               : hit_capsule(p.capsule, dir, n);
+                                               : hit_capsule(p.capsule, p.capsule_axis, p.capsule_length, dir, n);
                 if (t < best) best = t, best_normal = n, best_index = static_cast<int>(i);
             }
             if (best_index < 0) continue;
@@ -139,7 +176,7 @@ Rendering Scene::render(const amb_intrinsics &k, const Eigen::Isometry3d &T_cam_
             r.points[at] = point;
             r.normals[at] = best_normal.dot(point) > 0 ? Eigen::Vector3d(-best_normal) : best_normal;
             r.primitive[at] = best_index;
-            for (int c = 0; c < 3; ++c) r.rgb[3 * at + c] = static_cast<std::uint8_t>(in_camera[best_index].colour[c]);
+            for (int c = 0; c < 3; ++c) r.rgb[3 * at + c] = static_cast<std::uint8_t>(primitives_[best_index].colour[c]);
         }
     }
     return r;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -202,11 +203,13 @@ TEST(WaveDetector, ARunningMeanLiftsAWeakWaveOutOfMatchingNoise) {
     // power, rho ~ sqrt(0.043 / 0.093) ~ 0.68.
     std::mt19937 random(6);
     std::normal_distribution<double> noise(0.0, 0.5);
+    // The motions on the detector's grid of 1/256 px, so that it keeps them exactly as the reference sees them.
+    const auto on_grid = [](double px) { return std::round(px * 256.0) / 256.0; };
     std::vector<double> series_x, series_y, times;
     for (int i = 0; i < kFrames; ++i) {
         const double t = i / kRate, v = wave_velocity(t, 1.0, 0.5, 3.0, 0.4, 0.0);
-        series_x.push_back(float(v + noise(random)));
-        series_y.push_back(float(-v + noise(random)));
+        series_x.push_back(on_grid(v + noise(random)));
+        series_y.push_back(on_grid(-v + noise(random)));
         times.push_back(t);
     }
     const amb_wave_signal signal = wave_signal();
@@ -291,6 +294,14 @@ TEST(WaveDetector, RefusesBadSignalsAndInputsWithReasons) {
     WaveInMemory empty(wave_config());
     EXPECT_EQ(amb_wave_add_motion(empty.handle, too_few.data(), 3, 0.0), AMB_E_INVALID_ARGUMENT);
     EXPECT_NE(std::string(amb_wave_last_error(empty.handle)).find("300 blocks"), std::string::npos);
+    // A motion is stored to 1/256 px in int16: one beyond 127.99 px, or not finite, is refused whole.
+    for (const float beyond : {128.0f, -128.0f, std::numeric_limits<float>::quiet_NaN()}) {
+        std::vector<amb_block_motion> motions(300);
+        motions[7].dy = beyond;
+        EXPECT_EQ(amb_wave_add_motion(empty.handle, motions.data(), 300, 0.0), AMB_E_INVALID_ARGUMENT);
+        EXPECT_NE(std::string(amb_wave_last_error(empty.handle)).find("block 7"), std::string::npos);
+        EXPECT_EQ(amb_wave_frames(empty.handle), 0);
+    }
     amb_wave_config config = wave_config();
     config.lambda_hand = 1.5;
     char why[AMB_ERROR_TEXT_BYTES];

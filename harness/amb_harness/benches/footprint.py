@@ -1,0 +1,165 @@
+"""amb bench footprint: what amb asks of a robot's onboard computer, for a robot's configuration (BERT's).
+
+- Memory of libcore (arena): every component's bytes_required as amb-host's chain makes them for the robot,
+  at its camera's size (amb-host config memory --json: each layer's behaviours made from the robot's
+  [behaviours] settings), and the box model's and box tracker's as the box trial makes them (the box
+  chapter runs from the harness, not yet in amb-host's chain). A layer's components live while it runs, so
+  arena_bytes_largest_layer is what a chained run holds at once; arena_bytes_total is every component at
+  once, the box's included; vision_arena_bytes the vision pipeline's (flow, wave detector, cloud, ICP,
+  surfels, box tracker) at once.
+- Code: libambcore's text, data and bss (readelf's section sizes) per architecture built here: build/, and
+  build-aarch64/ and build-armhf/ once ./amb test --cross ARCH has made them.
+- Peak resident memory: amb-host run as its own process on the simulated robot served as devices
+  (runs/devices.py), the whole chain; amb-host records its peak resident set with each layer (run.jsonl).
+- Instructions per frame (valgrind's callgrind, counting only inside the named function): the stable
+  figure a low-power core's frame budget can be judged by, whatever the machine's load. Each runs the
+  allocation-counting program of its bench on that bench's frames: the block flow's push on the flow
+  bench's frame pair (the first push, which only stores its frame, is counted with the rest and the total
+  divided by the flows computed); HandTracker::track (cloud, ICP with colour) on the ICP bench's frames,
+  each from the previous frame's true pose, with the chain's hand model cut to 20k surfels; the box
+  tracker's planar step (amb_box_tracker_track, as a hinge test runs it) and the frame preparation
+  (OpenCV's smoothing, Sobel, Canny and hue-saturation) on the box bench's recording.
+valgrind is installed from setup/debian-packages-bench.txt when missing.
+"""
+import json
+import re
+import subprocess
+import tempfile
+from pathlib import Path
+
+from amb_harness.benches import box as box_bench
+from amb_harness.benches import flow as flow_bench
+from amb_harness.benches import icp as icp_bench
+from amb_harness.build import ensure_debian_packages
+from amb_harness.paths import BUILD, ROOT
+from amb_harness.robot_description import DEFAULT_ROBOT
+from amb_harness.runs.devices import HOST, devices_available, run_chain_on_devices
+
+DESCRIPTION = "libcore's memory per component, code size per architecture, amb-host's peak RSS, instructions per frame"
+ARCHITECTURE_BUILDS = {"x86_64": BUILD, "aarch64": ROOT / "build-aarch64", "armhf": ROOT / "build-armhf"}
+VISION_COMPONENTS = ("block flow", "wave detector", "depth cloud", "ICP", "surfel model", "box tracker")
+ARENA_GOAL_BYTES = 32 * 1024 * 1024
+
+
+def host_memory(robot_file):
+    """amb-host config memory's report for the robot."""
+    run = subprocess.run([str(HOST), "config", "memory", str(robot_file), "--json"], capture_output=True, text=True)
+    if run.returncode != 0:
+        raise SystemExit(f"amb bench footprint: amb-host config memory failed: {run.stderr.strip()}")
+    return json.loads(run.stdout)
+
+
+def section_sizes(library):
+    """text (executable), data (written) and bss (zeroed) bytes of an ELF file, from readelf's section table."""
+    table = subprocess.run(["readelf", "--section-headers", "--wide", str(library)], capture_output=True, text=True,
+                           check=True).stdout
+    sizes = {"text_bytes": 0, "rodata_bytes": 0, "data_bytes": 0, "bss_bytes": 0}
+    # [Nr] Name Type Address Off Size ES Flg Lk Inf Al
+    for match in re.finditer(r"^\s*\[\s*\d+\]\s+\S+\s+(\S+)\s+\S+\s+\S+\s+([0-9a-f]+)\s+\S+\s+([A-Z]*)\s", table, re.M):
+        kind, size, flags = match.group(1), int(match.group(2), 16), match.group(3)
+        if "A" not in flags:
+            continue
+        key = ("text_bytes" if "X" in flags else "bss_bytes" if kind == "NOBITS" else
+               "data_bytes" if "W" in flags else "rodata_bytes")
+        sizes[key] += size
+    return sizes
+
+
+def code_sizes():
+    """libambcore's sections per architecture whose build exists."""
+    found = {}
+    for architecture, build in ARCHITECTURE_BUILDS.items():
+        library = build / "libcore" / "libambcore.so"
+        if library.exists():
+            found[architecture] = section_sizes(library)
+        else:
+            found[architecture] = {"missing": f"{library.relative_to(ROOT)} is not built (./amb test --cross {architecture})"
+                                   if architecture != "x86_64" else f"{library.relative_to(ROOT)} is not built"}
+    return found
+
+
+def chained_run_memory(robot_file, seed):
+    """The peak resident set amb-host recorded at each layer's end of a whole chained run on devices."""
+    if devices_available():
+        return {"unavailable": devices_available()}
+    with tempfile.TemporaryDirectory() as scratch:
+        run = run_chain_on_devices(robot_file, seed, False, Path(scratch) / "models")
+    layers = {r["layer"]: r.get("peak_rss_bytes", 0) for r in run.result["records"]}
+    return {"ok": run.result["ok"], "failed_layer": run.result["failed_layer"], "peak_rss_bytes_by_layer": layers,
+            "peak_rss_bytes": max(layers.values(), default=0)}
+
+
+def instructions(run_program, functions):
+    """Instructions callgrind counts inside each of functions (demangled names, * a wildcard) while
+    run_program(prefix) runs the program under it, one run per function."""
+    counted = {}
+    for function in functions:
+        with tempfile.TemporaryDirectory() as scratch:
+            out = Path(scratch) / "callgrind.out"
+            run_program(["valgrind", "--tool=callgrind", "--quiet", f"--callgrind-out-file={out}",
+                         f"--toggle-collect={function}"])
+            summary = re.search(r"^(?:summary|totals):\s*(\d+)", out.read_text(), re.M)
+            counted[function] = int(summary.group(1)) if summary else 0
+    return counted
+
+
+def flow_instructions(amb_core):
+    frames, _ = flow_bench.bench_frames(amb_core)
+    counted = instructions(lambda prefix: flow_bench.allocations_per_frame(frames, "auto", "none", prefix),
+                           ["amb_block_flow_push"])
+    return {"block_flow_push": counted["amb_block_flow_push"] / (flow_bench.PUSHES_PER_REPETITION - 1)}
+
+
+def hand_tracker_instructions(robot_file, seed):
+    with tempfile.TemporaryDirectory() as scratch:
+        models = Path(scratch) / "models"
+        tracker, frames, truths = icp_bench.chain_model_and_arm_motion(robot_file, seed, models)
+        saved = icp_bench.cut_model(tracker, icp_bench.MODEL_SURFELS, seed)
+        guesses, frames = truths[:-1], frames[1:]
+        counted = instructions(lambda prefix: icp_bench.allocations(robot_file, models, saved, frames, guesses, scratch,
+                                                                    prefix), ["amb::host::HandTracker::track*", "amb_icp_align*"])
+    return {"hand_tracker_track": counted["amb::host::HandTracker::track*"] / len(frames),
+            "icp_align": counted["amb_icp_align*"] / len(frames), "hand_tracker_frames": len(frames)}
+
+
+def box_instructions(amb_core):
+    frames, session, result = box_bench.record_bend(amb_core)
+    planar = dict(mode="planar", planar_hinge=0, max_translation_m=0.004, max_rotation_rad=0.03, max_hinge_change_rad=0.12,
+                  max_evaluations=300)
+    # Both of the program's passes run the planar step, so it tracks every frame twice and prepares each
+    # frame twice, once more for the first frame's colours.
+    counted = instructions(lambda prefix: box_bench.allocations(session, frames, result.start_state, planar, planar, prefix),
+                           ["amb_box_tracker_track", "amb::host::BoxFramePreparer::prepare*"])
+    memory = {"box model": session.model.memory_bytes, "box tracker": session.tracker.memory_bytes}
+    return ({"box_track_planar": counted["amb_box_tracker_track"] / (2 * len(frames)),
+             "box_frame_preparation": counted["amb::host::BoxFramePreparer::prepare*"] / (2 * len(frames) + 1),
+             "box_frames": len(frames)}, memory)
+
+
+def measure(options):
+    import amb_core
+    robot_file = str(options.robot or DEFAULT_ROBOT)
+    ensure_debian_packages(ROOT / "setup" / "debian-packages-bench.txt")
+    host = host_memory(robot_file)
+    per_frame = flow_instructions(amb_core)
+    per_frame.update(hand_tracker_instructions(robot_file, options.seed))
+    box_per_frame, box_memory = box_instructions(amb_core)
+    per_frame.update(box_per_frame)
+    components = {c["component"]: c["bytes_required"] for layer in host["layers"] for c in layer["components"]}
+    components.update(box_memory)
+    vision = sum(components[name] for name in VISION_COMPONENTS)
+    total = host["arena_bytes_total"] + sum(box_memory.values())
+    metrics = {
+        "bytes_required": components,
+        "bytes_by_layer": {layer["layer"]: layer["bytes"] for layer in host["layers"]},
+        "arena_bytes_total": total,
+        "arena_bytes_largest_layer": max(host["arena_bytes_largest_layer"], sum(box_memory.values())),
+        "vision_arena_bytes": vision,
+        "vision_arena_goal_bytes": ARENA_GOAL_BYTES,
+        "vision_arena_within_goal": vision <= ARENA_GOAL_BYTES,
+        "frame_size": f"{host['width']}x{host['height']}",
+        "libambcore": code_sizes(),
+        "amb_host": chained_run_memory(robot_file, options.seed),
+        "instructions_per_frame": per_frame,
+    }
+    return {"metrics": metrics, "peers": {}}
