@@ -9,7 +9,7 @@ FREQUENCY, START, CYCLES, DELAYS = 0.8, 0.6, 3.0, 24
 
 
 def episode(seed):
-    """Random motion everywhere, a waving patch of blocks, and a random-walk mover."""
+    """Random motion everywhere, a waving patch of blocks, and a random-walk mover, to 1/256 px."""
     rng = np.random.default_rng(seed)
     t = np.arange(FRAMES) / RATE
     motion = np.zeros((FRAMES, BLOCKS_Y, BLOCKS_X), dtype=[("dx", "f4"), ("dy", "f4"), ("search_dx", "i2"),
@@ -21,6 +21,9 @@ def episode(seed):
     motion["dx"][:, 2:5, 3:6] += (1.2 * velocity)[:, None, None]
     motion["dy"][:, 2:5, 3:6] += (-0.9 * velocity)[:, None, None]
     motion["dx"][:, 6:8, 8:11] += np.cumsum(rng.normal(0, 0.5, FRAMES))[:, None, None]
+    # On the detector's grid of 1/256 px, which it keeps exactly (amb_wave_add_motion).
+    for component in ("dx", "dy"):
+        motion[component] = np.round(motion[component] * 256) / 256
     return t, motion
 
 
