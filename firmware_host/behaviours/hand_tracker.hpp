@@ -22,7 +22,7 @@
 #include "amb/amb.h"
 #include "amb/host/camera.hpp"
 #include "hand_pose_source.hpp"
-#include "libcore_component.hpp"
+#include "amb/host/libcore_component.hpp"
 #include "point_cloud_ply.hpp"
 
 namespace amb::host {

@@ -28,7 +28,7 @@
 #include "amb/host/robot.hpp"
 #include "amb/host/robot_config.hpp"
 #include "hand_pose_source.hpp"
-#include "libcore_component.hpp"
+#include "amb/host/libcore_component.hpp"
 #include "models/kinematic_model.hpp"
 
 namespace amb::host {

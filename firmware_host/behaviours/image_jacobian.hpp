@@ -15,7 +15,7 @@
 #include "amb/host/camera.hpp"
 #include "amb/host/robot.hpp"
 #include "amb/host/robot_config.hpp"
-#include "libcore_component.hpp"
+#include "amb/host/libcore_component.hpp"
 #include "locate_hand_with_wave.hpp"
 
 namespace amb::host {

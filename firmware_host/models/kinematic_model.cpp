@@ -3,7 +3,6 @@
 
 #include "amb/host/robot_config.hpp"
 
-#include <cstdlib>
 #include <set>
 
 namespace amb::host {
@@ -38,21 +37,19 @@ Status check_model(const KinematicModel &model) {
     return ModelChain::make(model, chain);
 }
 
-void ModelChain::FreeAligned::operator()(void *p) const { std::free(p); }
-
 Status ModelChain::make(const KinematicModel &model, std::unique_ptr<ModelChain> &out) {
+    if (model.joints.empty()) return Status::error(Status::Code::invalid_argument, "the model has no joints");
     const amb_chain_config config{static_cast<std::int32_t>(model.joints.size())};
-    const std::size_t bytes = amb_chain_bytes_required(&config);
-    if (bytes == 0) return Status::error(Status::Code::invalid_argument, "the model has no joints");
     std::unique_ptr<ModelChain> made(new ModelChain());
-    made->memory_.reset(std::aligned_alloc(AMB_ALIGNMENT, (bytes + AMB_ALIGNMENT - 1) / AMB_ALIGNMENT * AMB_ALIGNMENT));
-    if (amb_chain_init(made->memory_.get(), bytes, &config, &made->chain_) != AMB_OK)
-        return Status::error(Status::Code::fault, "amb_chain_init refused its own configuration");
+    if (Status s = made->chain_.create(config, amb_chain_check_config, amb_chain_bytes_required, amb_chain_init,
+                                       "kinematic chain");
+        !s)
+        return s;
     std::vector<amb_joint> joints;
     for (const ModelJoint &j : model.joints) joints.push_back(j.joint);
-    if (amb_chain_set(made->chain_, joints.data(), static_cast<std::int32_t>(joints.size()),
+    if (amb_chain_set(made->chain_.handle, joints.data(), static_cast<std::int32_t>(joints.size()),
                       model.T_cam_hand_reference.data()) != AMB_OK)
-        return Status::error(Status::Code::invalid_argument, amb_chain_last_error(made->chain_));
+        return Status::error(Status::Code::invalid_argument, amb_chain_last_error(made->chain_.handle));
     out = std::move(made);
     return Status::ok();
 }

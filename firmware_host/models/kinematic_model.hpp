@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "amb/amb.h"
+#include "amb/host/libcore_component.hpp"
 #include "amb/host/robot_config.hpp"
 #include "amb/host/status.hpp"
 
@@ -50,17 +51,13 @@ class ModelChain {
 public:
     // check_model's failures, or libcore's message.
     static Status make(const KinematicModel &model, std::unique_ptr<ModelChain> &out);
-    amb_chain *chain() const { return chain_; }
+    amb_chain *chain() const { return chain_.handle; }
     ModelChain(const ModelChain &) = delete;
     ModelChain &operator=(const ModelChain &) = delete;
 
 private:
-    struct FreeAligned {
-        void operator()(void *p) const;
-    };
     ModelChain() = default;
-    std::unique_ptr<void, FreeAligned> memory_;
-    amb_chain *chain_ = nullptr;
+    LibcoreComponent<amb_chain> chain_;
 };
 
 // The readings of the reference pose, in the robot's order.

@@ -16,7 +16,7 @@
 #include "allocation_counter.hpp"
 #include "amb/amb.h"
 #include "frame_preparation.hpp"
-#include "libcore_component.hpp"
+#include "amb/host/libcore_component.hpp"
 
 int main(int argc, char **argv) {
     if (argc != 2) {

@@ -1,6 +1,7 @@
-// libcore_component.hpp: a libcore component in its own aligned memory, owned by a behaviour.
+// libcore_component.hpp: a libcore component in its own aligned memory, owned by a behaviour or a model.
 //
-// Behaviours may allocate while they set up (DESIGN.md); the component itself never allocates after.
+// Behaviours and models may allocate while they set up (DESIGN.md); the component itself never allocates
+// after.
 #pragma once
 
 #include <cstdlib>
