@@ -36,6 +36,11 @@ ALLOCATION_COUNTER = BUILD / "tests" / "cpp" / "firmware_host" / "box" / "box_fr
 TRACKING_FRAMES = (6, 12, 18, 24, 30)     # of the recording, for the tracking objective
 REFERENCE_EVALUATIONS = 3000
 TRACKING_TOLERANCE = 1e-3
+# The steps timed: the planar one a hinge test runs per frame, and the full 7-dimensional one.
+PLANAR_STEP = dict(mode="planar", planar_hinge=0, max_translation_m=0.004, max_rotation_rad=0.03,
+                   max_hinge_change_rad=0.12, max_evaluations=300)
+FULL_STEP = dict(mode="full", max_translation_m=0.004, max_rotation_rad=0.02, max_hinge_change_rad=0.12,
+                 max_evaluations=800)
 
 
 def import_nlopt():
@@ -214,9 +219,7 @@ def measure(options):
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})   # one core
     frames, session, result = record_bend(amb_core)
     start = result.start_state
-    planar = dict(mode="planar", planar_hinge=0, max_translation_m=0.004, max_rotation_rad=0.03, max_hinge_change_rad=0.12,
-                  max_evaluations=300)
-    full = dict(mode="full", max_translation_m=0.004, max_rotation_rad=0.02, max_hinge_change_rad=0.12, max_evaluations=800)
+    planar, full = PLANAR_STEP, FULL_STEP
     prepare_ms, track_ms, cpu_ms, evaluations = time_frames(session, frames, start, planar)
     _, full_track_ms, _, full_evaluations = time_frames(session, frames, start, full)
     prepare_allocations, track_allocations, full_track_allocations = allocations(session, frames, start, planar, full)

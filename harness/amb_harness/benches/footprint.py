@@ -16,7 +16,7 @@
   allocation-counting program of its bench on that bench's frames: the block flow's push on the flow
   bench's frame pair (the first push, which only stores its frame, is counted with the rest and the total
   divided by the flows computed); HandTracker::track (cloud, ICP with colour) on the ICP bench's frames,
-  each from the previous frame's true pose, with the chain's hand model cut to 20k surfels; the box
+  each from the tracker's own estimate of the frame before, with the chain's hand model cut to 20k surfels; the box
   tracker's planar step (amb_box_tracker_track, as a hinge test runs it) and the frame preparation
   (OpenCV's smoothing, Sobel, Canny and hue-saturation) on the box bench's recording.
 valgrind is installed from setup/debian-packages-bench.txt when missing.
@@ -26,6 +26,8 @@ import re
 import subprocess
 import tempfile
 from pathlib import Path
+
+import numpy as np
 
 from amb_harness.benches import box as box_bench
 from amb_harness.benches import flow as flow_bench
@@ -50,7 +52,8 @@ def host_memory(robot_file):
 
 
 def section_sizes(library):
-    """text (executable), data (written) and bss (zeroed) bytes of an ELF file, from readelf's section table."""
+    """text (executable), rodata (read-only), data (written) and bss (zeroed) bytes of an ELF file's allocated
+    sections, from readelf's section table."""
     table = subprocess.run(["readelf", "--section-headers", "--wide", str(library)], capture_output=True, text=True,
                            check=True).stdout
     sizes = {"text_bytes": 0, "rodata_bytes": 0, "data_bytes": 0, "bss_bytes": 0}
@@ -111,11 +114,16 @@ def flow_instructions(amb_core):
 
 
 def hand_tracker_instructions(robot_file, seed):
+    """Per frame of the arm move after the chain's hand model, each frame from the tracker's own estimate of
+    the frame before (the first from the pose the hand_model layer left): nothing from the truth."""
     with tempfile.TemporaryDirectory() as scratch:
         models = Path(scratch) / "models"
-        tracker, frames, truths = icp_bench.chain_model_and_arm_motion(robot_file, seed, models)
+        tracker, frames, _ = icp_bench.chain_model_and_arm_motion(robot_file, seed, models)
         saved = icp_bench.cut_model(tracker, icp_bench.MODEL_SURFELS, seed)
-        guesses, frames = truths[:-1], frames[1:]
+        ours, pose, guesses = icp_bench.Ours(tracker, saved), np.array(tracker.T_cam_model), []
+        for frame in frames:
+            guesses.append(pose)
+            pose = np.array(ours.track(frame, pose)[1])
         counted = instructions(lambda prefix: icp_bench.allocations(robot_file, models, saved, frames, guesses, scratch,
                                                                     prefix), ["amb::host::HandTracker::track*", "amb_icp_align*"])
     return {"hand_tracker_track": counted["amb::host::HandTracker::track*"] / len(frames),
@@ -124,8 +132,7 @@ def hand_tracker_instructions(robot_file, seed):
 
 def box_instructions(amb_core):
     frames, session, result = box_bench.record_bend(amb_core)
-    planar = dict(mode="planar", planar_hinge=0, max_translation_m=0.004, max_rotation_rad=0.03, max_hinge_change_rad=0.12,
-                  max_evaluations=300)
+    planar = box_bench.PLANAR_STEP
     # Both of the program's passes run the planar step, so it tracks every frame twice and prepares each
     # frame twice, once more for the first frame's colours.
     counted = instructions(lambda prefix: box_bench.allocations(session, frames, result.start_state, planar, planar, prefix),
