@@ -74,6 +74,7 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
     d["confirm_count"] = c.surfels.confirm_count;
     d["confirm_merges"] = c.surfels.confirm_merges;
     d["capacity"] = c.surfels.capacity;
+    d["max_points"] = c.cloud.max_points;
     d["max_depth_step_m"] = c.cloud.max_depth_step_m;
     d["erosion_radius_px"] = c.cloud.erosion_radius_px;
     d["normal_smoothing_px"] = c.cloud.normal_smoothing_px;
@@ -231,6 +232,8 @@ void bind_hand_tracker(::py::module_ &m) {
         .def_property_readonly("T_model_hand", [](PyHandTracker &t) { return eigen_transform_out(t.tracker().T_model_hand()); })
         .def_property_readonly("options", [](const PyHandTracker &t) { return config_out(t.config()); })
         .def_property_readonly("merges", [](PyHandTracker &t) { return t.tracker().merges(); })
+        .def_property_readonly("largest_cloud", [](PyHandTracker &t) { return t.tracker().largest_cloud(); },
+                               "the most points one frame's cloud has held (of options' max_points)")
         .def_property_readonly("last_alignment", [](PyHandTracker &t) {
             const amb_icp_result &r = t.tracker().last_alignment();
             ::py::dict d;

@@ -27,15 +27,19 @@ Eigen::Vector3d centroid(const amb_cloud *cloud) {
 
 HandTrackerConfig hand_tracker_defaults(const amb_intrinsics &camera, double min_depth_m, double max_depth_m) {
     HandTrackerConfig c;
-    const int32_t pixels = camera.width * camera.height;
-    c.cloud.max_points = pixels;
+    // The points of a frame are those in the hand's box, which a hand at the camera's working range
+    // shows well inside half of the image (the chain's hand_model and kinematics layers report the
+    // largest cloud as largest_cloud_points); a frame with more is a capacity error. Every point costs
+    // 55 bytes over the cloud, ICP and surfel model: half of a 640 x 480 image is 8.4 MB.
+    const int32_t pixels = camera.width * camera.height, points = pixels / 2;
+    c.cloud.max_points = points;
     c.cloud.camera = camera;
     c.cloud.min_depth_m = min_depth_m;
     c.cloud.max_depth_m = max_depth_m;
     c.cloud.max_depth_step_m = 0.02;
     c.cloud.erosion_radius_px = 0;   // only the points at a discontinuity (measured best: amb eval hand-model)
     c.cloud.normal_smoothing_px = 1;
-    c.icp.max_points = pixels;
+    c.icp.max_points = points;
     c.icp.camera = camera;
     c.icp.max_iterations = 30;
     c.icp.max_distance_m = 0.02;
@@ -51,7 +55,7 @@ HandTrackerConfig hand_tracker_defaults(const amb_intrinsics &camera, double min
     // flexion and deviation (tests/python/kinematics/test_tracked_wrist.py, amb eval kinematics).
     c.icp.fine_max_distance_m = 0.005;
     c.surfels.capacity = 65536;
-    c.surfels.max_points = pixels;
+    c.surfels.max_points = points;
     c.surfels.camera = camera;
     c.surfels.d_max_m = 0.01;  // Sec. 4.2.3.2
     return c;
@@ -85,7 +89,9 @@ Status HandTracker::cloud_of(const Frame &frame, const amb_cloud_box *box) {
     const amb_depth_image depth{frame.depth_mm, frame.width, frame.height, frame.width};
     const amb_rgb_image rgb{frame.rgb, frame.width, frame.height, 3 * frame.width};
     const int status = amb_cloud_from_frame(cloud_.handle, &depth, frame.rgb ? &rgb : nullptr, box);
-    return status == AMB_OK ? Status::ok() : libcore_failure("depth cloud", status, amb_cloud_last_error(cloud_.handle));
+    if (status != AMB_OK) return libcore_failure("depth cloud", status, amb_cloud_last_error(cloud_.handle));
+    largest_cloud_ = std::max(largest_cloud_, static_cast<int>(amb_cloud_size(cloud_.handle)));
+    return Status::ok();
 }
 
 Status HandTracker::start(const Frame &frame, const amb_pixel_rect &hand_rect, const HandBlocks *blocks) {

@@ -100,6 +100,8 @@ public:
     // The pose the next track() starts from (a prediction, or a known pose).
     void set_pose(const Eigen::Matrix4d &T_cam_model) { T_cam_model_ = T_cam_model; }
     int merges() const { return merges_; }
+    // The most points one frame's cloud has held since make(): how near config.cloud.max_points came.
+    int largest_cloud() const { return largest_cloud_; }
     // Its libcore components' memory.
     std::vector<ComponentMemory> memory() const { return {cloud_.footprint, icp_.footprint, model_.footprint}; }
 
@@ -126,6 +128,7 @@ private:
     std::vector<StaticReference> references_;
     int reference_count_ = 0;
     int merges_ = 0;
+    int largest_cloud_ = 0;
     bool started_ = false;
 };
 

@@ -58,6 +58,7 @@ public:
         }
         const SurfelModelData surfels = tracker->surfels();
         record.figures["surfels"] = surfels.size();
+        record.figures["largest_cloud_points"] = tracker->largest_cloud();
         std::string ply;
         if (Status st = surfel_ply_bytes(surfels, c.folder.file("hand_model.ply"), ply); !st) return st;
         if (Status st = c.folder.write("hand_model.ply", ply, record); !st) return st;

@@ -105,7 +105,8 @@ public:
                 joints.push_back(joint_figures(id));
                 redone += id.attempts - 1;
             }
-            record.figures = {{"joints_identified", joints.size()}, {"sweeps_redone", redone}, {"joints", joints}};
+            record.figures = {{"joints_identified", joints.size()}, {"sweeps_redone", redone}, {"joints", joints},
+                              {"largest_cloud_points", c.products.tracker->largest_cloud()}};
         }
         if (!identified) return identified;
         const KinematicModel &model = behaviour->model();

@@ -40,7 +40,7 @@ from amb_harness.runs.devices import HOST, devices_available, run_chain_on_devic
 DESCRIPTION = "libcore's memory per component, code size per architecture, amb-host's peak RSS, instructions per frame"
 ARCHITECTURE_BUILDS = {"x86_64": BUILD, "aarch64": ROOT / "build-aarch64", "armhf": ROOT / "build-armhf"}
 VISION_COMPONENTS = ("block flow", "wave detector", "depth cloud", "ICP", "surfel model", "box tracker")
-ARENA_GOAL_BYTES = 32 * 1024 * 1024
+ARENA_GOAL_BYTES = 32_000_000  # 32 MB read as 10^6 bytes each, the stricter of MB and MiB
 
 
 def host_memory(robot_file):

@@ -17,6 +17,8 @@ outside the exploratory limits. Each world's models folder is kept in build/resu
   axis_dir_err_deg_max_median, axis_pos_err_mm_max_median   each world's worst axis (metrics/chain.py)
   pred_err_mm_p95_median      the 95th percentile of each world's grid prediction errors
   robot_time_s_median         robot time of the whole chain (all worlds that finished)
+  largest_cloud_points        the most points one frame's hand cloud held in any world (of the tracker's
+                              max_points, the memory it was given)
   urdf_accepted_by_check_urdf every finished world's URDF (None where check_urdf is missing)
 """
 import os
@@ -49,7 +51,10 @@ def world_outcome(job):
     return {"seed": seed, "distractors": distractors, "ok": run.result["ok"],
             "failed_layer": run.result["failed_layer"], "reason": run.result["reason"],
             "truth_reads": run.truth_reads_during_chain, "refused": run.refused_commands,
-            "robot_time_s": run.robot_time_s, "wall_time_s": run.wall_time_s, **run.scores}
+            "robot_time_s": run.robot_time_s, "wall_time_s": run.wall_time_s,
+            "largest_cloud_points": max((run.records.get(layer, {}).get("figures", {}).get("largest_cloud_points", 0)
+                                         for layer in ("hand_model", "kinematics")), default=0),
+            **run.scores}
 
 
 def median(outcomes, key):
@@ -89,6 +94,7 @@ def measure(options):
         "pred_err_mm_p95_median": median(finished, "pred_err_mm_p95"),
         "robot_time_s_median": median(finished, "robot_time_s"),
         "wall_time_s_median": median(outcomes, "wall_time_s"),
+        "largest_cloud_points": max((o["largest_cloud_points"] for o in outcomes), default=0),
         "urdf_accepted_by_check_urdf": all(urdf) if urdf and None not in urdf else None,
         "worst_world": max(finished, key=lambda o: o.get("axis_pos_err_mm_max") or 0.0)["seed"] if finished else None,
     }

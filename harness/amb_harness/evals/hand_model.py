@@ -13,7 +13,8 @@ The model is written to build/results/hand_model.ply (binary PLY, readable by Me
 metrics: rms_mm (goal <= 2.0, the thesis 4 mm), surfels, build_s (robot time of the layer), coverage, the
 other way round model_to_mesh_rms_mm (goal <= 2.0) and off_mesh_surfel_fraction (surfels farther than 3 mm
 from the true mesh, such as a wrist housing or the background; goal <= 0.05), the tracker's drift by the
-layer's end; the same for each variant.
+layer's end, the most points one frame's cloud held (largest_cloud_points, of the tracker's max_points);
+the same for each variant.
 """
 import shutil
 
@@ -59,7 +60,8 @@ def build(job):
         raise RuntimeError(f"amb eval hand_model: {run.result['failed_layer']} failed: {run.result['reason']}")
     figures = run.records["hand_model"]["figures"]
     return {**run.scores, "surfels": figures["surfels"], "merges": figures["merges"], "frames": figures["frames"],
-            "lost_frames": figures["lost_frames"], "build_s": run.records["hand_model"]["robot_time_s"],
+            "lost_frames": figures["lost_frames"], "largest_cloud_points": figures["largest_cloud_points"],
+            "build_s": run.records["hand_model"]["robot_time_s"],
             "processing_s": run.records["hand_model"]["wall_time_s"]}
 
 

@@ -68,12 +68,14 @@ void DepthCloud::lay_out(MemoryLayout &layout, const Config &c, DepthCloud *self
     std::int32_t *histogram = layout.take<std::int32_t>(static_cast<std::size_t>(bins > 0 ? bins : 1));
     float *ray_x = layout.take<float>(static_cast<std::size_t>(c.camera.width));
     float *ray_y = layout.take<float>(static_cast<std::size_t>(c.camera.height));
-    // The smoothing's images only when it is on.
-    const std::size_t smoothing = c.normal_smoothing_px > 0 ? pixels : 0;
-    const std::size_t smoothing_row = c.normal_smoothing_px > 0 ? static_cast<std::size_t>(c.camera.width) : 0;
-    float *smoothed = layout.take<float>(smoothing);
-    const SmoothingBuffers buffers{layout.take<std::int32_t>(smoothing), layout.take<std::int32_t>(smoothing),
-                                   layout.take<std::int32_t>(smoothing_row), layout.take<std::int32_t>(smoothing_row)};
+    // The smoothing's image and its ring of row sums only when it is on.
+    const bool smoothing = c.normal_smoothing_px > 0;
+    const std::size_t width = static_cast<std::size_t>(c.camera.width);
+    const std::size_t ring = smoothing ? width * static_cast<std::size_t>(smoothing_ring_rows(c.normal_smoothing_px)) : 0;
+    float *smoothed = layout.take<float>(smoothing ? pixels : 0);
+    const SmoothingBuffers buffers{layout.take<std::int32_t>(ring), layout.take<std::uint8_t>(ring),
+                                   layout.take<std::int32_t>(smoothing ? width : 0),
+                                   layout.take<std::int32_t>(smoothing ? width : 0)};
     if (!self) return;
     self->points_ = points;
     self->normals_ = normals;

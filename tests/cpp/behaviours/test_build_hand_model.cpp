@@ -2,6 +2,7 @@
 // wrist turns the hand about a known axis, so the model and the tracked poses have an analytic truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -422,9 +423,13 @@ TEST(TrackHand, ReportsThePoseFrameByFrameAndLostWhenTheHandLeaves) {
     EXPECT_LT(amb::test::hand_like_object().distance_to_surface(T_cam_hand(0).inverse() * T_model_hand.translation()), 0.03);
     amb::host::TrackHand track(camera, *t);
     amb::host::HandObservation seen;
+    int largest = t->largest_cloud();
+    EXPECT_GT(largest, 1000) << "the build's frames count";
     for (int frame = 0; frame < 30; ++frame) {
         ASSERT_TRUE(track.next(seen));
         ASSERT_TRUE(seen.visible) << "frame " << frame;
+        largest = std::max(largest, static_cast<int>(amb_cloud_size(t->cloud())));
+        EXPECT_EQ(t->largest_cloud(), largest) << "frame " << frame;
         const Eigen::Isometry3d got(pose_of(seen.T_cam_hand));
         const Eigen::Isometry3d truth = T_cam_hand(world.wrist) * T_cam_hand(0).inverse() * T_model_hand;
         EXPECT_LT(1000 * (got.translation() - truth.translation()).norm(), 2.0) << "frame " << frame;
@@ -450,6 +455,21 @@ TEST(BuildHandModel, RefusesABadConfigurationAndStopsWhenTheRobotRefuses) {
     config.turn_rad = 2.0;  // beyond the fake robot's 1.75 rad
     s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, config, report);
     EXPECT_EQ(s.code(), Status::Code::out_of_limits);
+    EXPECT_EQ(world.widest, 0.0) << "nothing moved";
+}
+
+TEST(BuildHandModel, AHandCloudBeyondTheTrackersPointsIsACapacityError) {
+    FakeWorld world;
+    FakeRobot robot(world);
+    FakeCamera camera(world);
+    amb::host::HandTrackerConfig options = amb::host::hand_tracker_defaults(amb::test::kinect_camera(), 0.4, 4.0);
+    options.cloud.max_points = options.icp.max_points = options.surfels.max_points = 500;
+    std::unique_ptr<amb::host::HandTracker> t;
+    ASSERT_TRUE(amb::host::HandTracker::make(options, t));
+    amb::host::BuildHandModelReport report;
+    const Status s = amb::host::build_hand_model(robot, camera, *t, hand_rect(), nullptr, turn_config(), report);
+    EXPECT_FALSE(s);
+    EXPECT_NE(s.message().find("exceed max_points 500"), std::string::npos) << s.message();
     EXPECT_EQ(world.widest, 0.0) << "nothing moved";
 }
 

@@ -11,17 +11,21 @@
 
 namespace amb {
 
-// Working memory of smooth_depth: two width x height images and two width-long rows.
+// The rows of row sums smooth_depth keeps at once: the 2 radius + 1 rows of a square, and the one leaving it.
+constexpr std::int32_t smoothing_ring_rows(std::int32_t radius) { return 2 * radius + 2; }
+
+// Working memory of smooth_depth: a ring of smoothing_ring_rows(radius) rows of width row sums and counts,
+// and two width-long rows of column sums.
 struct SmoothingBuffers {
     std::int32_t *row_sum_mm;
-    std::int32_t *row_count;
+    std::uint8_t *row_count;  // at most 2 radius + 1 <= 255
     std::int32_t *column_sum_mm;
     std::int32_t *column_count;
 };
 
 // out(p) = mean depth in metres of the pixels q with mask(q) != 0 in the (2 radius + 1)^2 square around p,
 // for every pixel p of roi (p's own depth where the square holds no such pixel). Exact integer sums, O(1)
-// per pixel.
+// per pixel; radius <= 127.
 void smooth_depth(const amb_depth_image &depth, const std::uint8_t *mask, std::int32_t width, const amb_pixel_rect &roi,
                   std::int32_t radius, const SmoothingBuffers &buffers, float *out);
 

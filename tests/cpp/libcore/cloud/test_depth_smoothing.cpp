@@ -17,8 +17,10 @@ TEST(DepthSmoothing, EqualsTheBruteForceMeanOfTheMaskedSquare) {
     for (int i = 0; i < w * h; ++i) depth[i] = static_cast<uint16_t>(depth_mm(random)), mask[i] = coin(random) != 0;
     const amb_depth_image image{depth.data(), w, h, w};
     const amb_pixel_rect roi{5, 3, 50, 40};
-    for (int radius : {1, 2, 3}) {
-        std::vector<int32_t> row_sum(w * h), row_count(w * h), column_sum(w), column_count(w);
+    for (int radius : {1, 2, 3, 7, 30}) {
+        const int ring = w * amb::smoothing_ring_rows(radius);
+        std::vector<int32_t> row_sum(ring), column_sum(w), column_count(w);
+        std::vector<uint8_t> row_count(ring);
         std::vector<float> out(w * h, -1.0f);
         amb::smooth_depth(image, mask.data(), w, roi, radius,
                           {row_sum.data(), row_count.data(), column_sum.data(), column_count.data()}, out.data());
