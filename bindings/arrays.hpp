@@ -9,6 +9,7 @@
 #include <array>
 #include <string>
 #include <vector>
+#include "status.hpp"
 
 namespace amb::py {
 
@@ -32,7 +33,7 @@ inline DoubleArray transform_out(const double *m) {
 
 inline std::array<double, 16> transform_in(const DoubleArray &a, const char *name) {
     if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
-        throw ::pybind11::value_error(std::string(name) + " must be a 4x4 array");
+        amb::py::invalid_argument(std::string(name) + " must be a 4x4 array");
     std::array<double, 16> m;
     std::copy(a.data(), a.data() + 16, m.begin());
     return m;
@@ -40,7 +41,7 @@ inline std::array<double, 16> transform_in(const DoubleArray &a, const char *nam
 
 inline std::vector<double> vector_in(const DoubleArray &a, std::size_t n, const char *name) {
     if (a.ndim() != 1 || static_cast<std::size_t>(a.shape(0)) != n)
-        throw ::pybind11::value_error(std::string(name) + " must have " + std::to_string(n) + " elements");
+        amb::py::invalid_argument(std::string(name) + " must have " + std::to_string(n) + " elements");
     return std::vector<double>(a.data(), a.data() + n);
 }
 

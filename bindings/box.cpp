@@ -45,7 +45,7 @@ DoubleArray pairs_out(const double *xy, int32_t n) {
 
 amb_box_track_options track_options(const std::string &mode, int planar_hinge, double max_translation_m,
                                     double max_rotation_rad, double max_hinge_change_rad, int max_evaluations) {
-    if (mode != "full" && mode != "planar") throw ::py::value_error("mode '" + mode + "' is neither full nor planar");
+    if (mode != "full" && mode != "planar") amb::py::invalid_argument("mode '" + mode + "' is neither full nor planar");
     return {mode == "full" ? AMB_BOX_TRACK_FULL : AMB_BOX_TRACK_PLANAR, planar_hinge, max_translation_m, max_rotation_rad,
             max_hinge_change_rad, max_evaluations};
 }
@@ -56,7 +56,7 @@ amb_box_track_options track_options(const ::py::dict &o) {
         const std::string key = item.first.cast<std::string>();
         if (key != "mode" && key != "planar_hinge" && key != "max_translation_m" && key != "max_rotation_rad" &&
             key != "max_hinge_change_rad" && key != "max_evaluations")
-            throw ::py::value_error("track options: unknown key '" + key + "'");
+            amb::py::invalid_argument("track options: unknown key '" + key + "'");
     }
     return track_options(get("mode", ::py::str("full")).cast<std::string>(), get("planar_hinge", ::py::int_(-1)).cast<int>(),
                          get("max_translation_m", ::py::float_(0.01)).cast<double>(),
@@ -69,25 +69,25 @@ amb_box_track_options track_options(const ::py::dict &o) {
 
 PyBoxModel::PyBoxModel(int max_edge_points, int max_hinges, int max_interior_samples, double exterior_sample_distance_m)
     : model_(amb_box_model_config{max_edge_points, max_hinges, max_interior_samples, exterior_sample_distance_m},
-             amb_box_model_check_config, amb_box_model_bytes_required, amb_box_model_init) {}
+             amb_box_model_check_config, amb_box_model_bytes_required, amb_box_model_init, "box model") {}
 
 PyBoxFrame::PyBoxFrame(ByteImage edges, ShortImage gradient_x, ShortImage gradient_y, ByteImage hue_saturation)
     : edges_(std::move(edges)), gradient_x_(std::move(gradient_x)), gradient_y_(std::move(gradient_y)),
       hue_saturation_(std::move(hue_saturation)) {
-    if (edges_.ndim() != 2) throw ::py::value_error("edges must be a 2-D uint8 image");
+    if (edges_.ndim() != 2) amb::py::invalid_argument("edges must be a 2-D uint8 image");
     const ::py::ssize_t h = edges_.shape(0), w = edges_.shape(1);
     for (const ShortImage *g : {&gradient_x_, &gradient_y_})
         if (g->ndim() != 2 || g->shape(0) != h || g->shape(1) != w)
-            throw ::py::value_error("gradient_x and gradient_y must be int16 images of the edges' size");
+            amb::py::invalid_argument("gradient_x and gradient_y must be int16 images of the edges' size");
     if (hue_saturation_.ndim() != 3 || hue_saturation_.shape(0) != h || hue_saturation_.shape(1) != w ||
         hue_saturation_.shape(2) != 2)
-        throw ::py::value_error("hue_saturation must be a (height, width, 2) uint8 image");
+        amb::py::invalid_argument("hue_saturation must be a (height, width, 2) uint8 image");
     view_ = {edges_.data(), gradient_x_.data(), gradient_y_.data(), hue_saturation_.data(), static_cast<int32_t>(w),
              static_cast<int32_t>(h), static_cast<int32_t>(w)};
 }
 
 PyBoxTracker::PyBoxTracker(const amb_box_tracker_config &config)
-    : tracker_(config, amb_box_tracker_check_config, amb_box_tracker_bytes_required, amb_box_tracker_init) {}
+    : tracker_(config, amb_box_tracker_check_config, amb_box_tracker_bytes_required, amb_box_tracker_init, "box tracker") {}
 
 amb_box_state state_in(const PyBoxModel &model, const DoubleArray &T_cam_box, const DoubleArray &hinge_angles) {
     amb_box_state s{};
@@ -107,7 +107,7 @@ void bind_box(::py::module_ &m) {
         .def(
             "set_outline",
             [](PyBoxModel &self, const DoubleArray &points) {
-                if (points.ndim() != 2 || points.shape(1) != 2) throw ::py::value_error("points must be an (n, 2) array");
+                if (points.ndim() != 2 || points.shape(1) != 2) amb::py::invalid_argument("points must be an (n, 2) array");
                 double centre[2];
                 check_model(amb_box_model_set_outline(self.handle(), points.data(), static_cast<int32_t>(points.shape(0)), centre),
                             self);
@@ -119,7 +119,7 @@ void bind_box(::py::module_ &m) {
             "set_hinges",
             [](PyBoxModel &self, const IntArray &pairs) {
                 if (pairs.size() != 0 && (pairs.ndim() != 2 || pairs.shape(1) != 2))
-                    throw ::py::value_error("hinges must be an (m, 2) array of edge-point indices");
+                    amb::py::invalid_argument("hinges must be an (m, 2) array of edge-point indices");
                 check_model(amb_box_model_set_hinges(self.handle(), pairs.data(), static_cast<int32_t>(pairs.size() / 2)), self);
             },
             ::py::arg("pairs"))
@@ -169,7 +169,7 @@ void bind_box(::py::module_ &m) {
         .def(::py::init([](const std::vector<double> &camera, int hue_bins, int saturation_bins, double search_distance_m,
                            bool subpixel_edges, double lambda, double eta, int max_evaluations, int pyramid_levels,
                            int max_candidates) {
-                 if (camera.size() != 6) throw ::py::value_error("camera must be (fx, fy, cx, cy, width, height)");
+                 if (camera.size() != 6) amb::py::invalid_argument("camera must be (fx, fy, cx, cy, width, height)");
                  amb_box_tracker_config c{};
                  c.camera = {camera[0], camera[1], camera[2], camera[3], static_cast<int32_t>(camera[4]),
                              static_cast<int32_t>(camera[5])};
@@ -254,7 +254,7 @@ void bind_box(::py::module_ &m) {
                const DoubleArray &angles, const DoubleArray &x, const ::py::dict &options) {
                 const amb_box_state s = state_in(model, T, angles);
                 const amb_box_track_options o = track_options(options);
-                if (x.ndim() != 1) throw ::py::value_error("x must be a 1-D array");
+                if (x.ndim() != 1) amb::py::invalid_argument("x must be a 1-D array");
                 amb_box_fitness f{};
                 int status;
                 {

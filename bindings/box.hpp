@@ -19,7 +19,7 @@ public:
     PyBoxModel(int max_edge_points, int max_hinges, int max_interior_samples, double exterior_sample_distance_m);
     const amb_box_model *handle() const { return model_.handle; }
     amb_box_model *handle() { return model_.handle; }
-    std::size_t memory_bytes() const { return model_.memory.size(); }
+    std::size_t memory_bytes() const { return model_.bytes(); }
 
 private:
     OwnedComponent<amb_box_model, amb_box_model_config> model_;
@@ -43,7 +43,7 @@ public:
     explicit PyBoxTracker(const amb_box_tracker_config &config);
     amb_box_tracker *handle() const { return tracker_.handle; }
     const amb_box_tracker_config &config() const { return tracker_.config; }
-    std::size_t memory_bytes() const { return tracker_.memory.size(); }
+    std::size_t memory_bytes() const { return tracker_.bytes(); }
 
 private:
     OwnedComponent<amb_box_tracker, amb_box_tracker_config> tracker_;

@@ -20,6 +20,7 @@ namespace py = pybind11;
 #include "hinge_exploration.hpp"
 #include "hinge_placement.hpp"
 #include "hinge_proposals.hpp"
+#include "status.hpp"
 
 namespace amb::py {
 namespace {
@@ -27,27 +28,27 @@ namespace {
 using RgbImage = ::py::array_t<std::uint8_t, ::py::array::c_style | ::py::array::forcecast>;
 
 void raise_unless(const host::Status &status) {
-    if (!status) throw ::py::value_error(status.message());
+    if (!status) amb::py::invalid_argument(status.message());
 }
 
 host::TopView top_view(const std::vector<double> &camera, double height_m) {
-    if (camera.size() != 6) throw ::py::value_error("camera must be (fx, fy, cx, cy, width, height)");
+    if (camera.size() != 6) amb::py::invalid_argument("camera must be (fx, fy, cx, cy, width, height)");
     return {{camera[0], camera[1], camera[2], camera[3], static_cast<int32_t>(camera[4]), static_cast<int32_t>(camera[5])},
             height_m};
 }
 
 cv::Mat rgb_mat(const RgbImage &rgb) {
-    if (rgb.ndim() != 3 || rgb.shape(2) != 3) throw ::py::value_error("the image must be (height, width, 3) RGB uint8");
+    if (rgb.ndim() != 3 || rgb.shape(2) != 3) amb::py::invalid_argument("the image must be (height, width, 3) RGB uint8");
     return cv::Mat(static_cast<int>(rgb.shape(0)), static_cast<int>(rgb.shape(1)), CV_8UC3, const_cast<std::uint8_t *>(rgb.data()));
 }
 
 Eigen::Vector2d point_in(const std::vector<double> &p, const char *name) {
-    if (p.size() != 2) throw ::py::value_error(std::string(name) + " must be (x, y)");
+    if (p.size() != 2) amb::py::invalid_argument(std::string(name) + " must be (x, y)");
     return {p[0], p[1]};
 }
 
 std::vector<Eigen::Vector2d> points_in(const DoubleArray &points) {
-    if (points.ndim() != 2 || points.shape(1) != 2) throw ::py::value_error("points must be an (n, 2) array");
+    if (points.ndim() != 2 || points.shape(1) != 2) amb::py::invalid_argument("points must be an (n, 2) array");
     std::vector<Eigen::Vector2d> out;
     for (::py::ssize_t i = 0; i < points.shape(0); ++i) out.emplace_back(points.at(i, 0), points.at(i, 1));
     return out;
@@ -93,7 +94,7 @@ public:
     // The prepared images as a BoxFrame viewing the preparer's buffers (valid until the next prepare).
     PyBoxFrame prepare(::py::object self, const RgbImage &rgb) {
         if (rgb.ndim() != 3 || rgb.shape(0) != height_ || rgb.shape(1) != width_ || rgb.shape(2) != 3)
-            throw ::py::value_error("the frame must be (" + std::to_string(height_) + ", " + std::to_string(width_) + ", 3) RGB");
+            amb::py::invalid_argument("the frame must be (" + std::to_string(height_) + ", " + std::to_string(width_) + ", 3) RGB");
         {
             ::py::gil_scoped_release release;
             raise_unless(preparer_.prepare(rgb.data(), 3 * width_));
@@ -138,7 +139,7 @@ public:
         raise_unless(exploration_->begin(known, tested, start_state(T, angles, static_cast<int>(known.size()) + 1)));
     }
     bool on_force(const std::vector<double> &force) {
-        if (force.size() != 3) throw ::py::value_error("force must be (fx, fy, fz) newtons");
+        if (force.size() != 3) amb::py::invalid_argument("force must be (fx, fy, fz) newtons");
         return exploration_->on_force({force[0], force[1], force[2]});
     }
     void on_frame(const PyBoxFrame &frame) {

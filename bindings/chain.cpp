@@ -6,21 +6,16 @@
 #include <string>
 #include <vector>
 
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "behaviour_settings.hpp"
 #include "chain.hpp"
 #include "python_devices.hpp"
+#include "status.hpp"
 
 namespace py = pybind11;
 
 namespace amb::py {
 namespace {
-
-void check(const host::Status &status) {
-    if (status) return;
-    if (status.code() == host::Status::Code::invalid_argument) throw ::py::value_error(status.message());
-    throw std::runtime_error(status.message());
-}
 
 // progress(layer, message) and stop() -> bool, each optional.
 class PythonMonitor : public host::ChainMonitor {
@@ -44,15 +39,15 @@ private:
 void bind_chain(::py::module_ &m) {
     m.def("check_robot_description", [](const ::py::bytes &text, const std::string &name) {
         host::RobotConfig robot;
-        check(host::parse_robot_config(std::string(text), name, robot));
+        raise(host::parse_robot_config(std::string(text), name, robot));
     }, ::py::arg("text"), ::py::arg("name"),
        "Checks a robot description's bytes as amb-host reads them; ValueError naming the file (name) and key");
 
     m.def("behaviour_settings", [](const std::string &robot_file, const std::string &overrides) {
         host::RobotConfig robot;
-        check(host::load_robot_config(robot_file, robot));
+        raise(host::load_robot_config(robot_file, robot));
         host::BehaviourSettings settings;
-        check(host::read_behaviour_settings(robot, overrides, settings));
+        raise(host::read_behaviour_settings(robot, overrides, settings));
         ::py::dict tables;
         for (const std::string &table : host::behaviour_tables()) tables[table.c_str()] = host::settings_text(settings, table);
         return tables;
@@ -63,13 +58,13 @@ void bind_chain(::py::module_ &m) {
                           const std::string &folder, const std::vector<std::string> &layers, bool resume,
                           const std::string &overrides, ::py::object progress, ::py::object stop) {
         host::RobotConfig config;
-        check(host::load_robot_config(robot_file, config));
+        raise(host::load_robot_config(robot_file, config));
         RobotArgument r(robot);
         CameraArgument c(camera);
         PythonMonitor monitor(progress, stop);
         host::ChainOptions options{layers, resume, overrides};
         host::ChainResult result;
-        check(host::run_chain(r.robot(), c.camera(), config, folder, options, monitor, result));
+        raise(host::run_chain(r.robot(), c.camera(), config, folder, options, monitor, result));
         ::py::dict out;
         out["ok"] = result.ok;
         out["failed_layer"] = result.failed_layer;

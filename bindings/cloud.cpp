@@ -13,14 +13,8 @@ namespace py = pybind11;
 namespace amb::py {
 namespace {
 
-std::size_t checked_bytes(const amb_cloud_config &config) {
-    char why[AMB_ERROR_TEXT_BYTES];
-    check(amb_cloud_check_config(&config, why, sizeof why), why);
-    return amb_cloud_bytes_required(&config);
-}
-
 amb_depth_image depth_view(const ::py::array_t<uint16_t, ::py::array::c_style> &depth) {
-    if (depth.ndim() != 2) throw ::py::value_error("depth must be a 2-D uint16 array");
+    if (depth.ndim() != 2) amb::py::invalid_argument("depth must be a 2-D uint16 array");
     return {depth.data(), static_cast<int32_t>(depth.shape(1)), static_cast<int32_t>(depth.shape(0)),
             static_cast<int32_t>(depth.shape(1))};
 }
@@ -36,9 +30,8 @@ amb_cloud_box box_in(const DoubleArray &T_cam_box, const DoubleArray &half_size_
 
 }  // namespace
 
-PyDepthCloud::PyDepthCloud(const amb_cloud_config &config) : config_(config), memory_(checked_bytes(config_)) {
-    check(amb_cloud_init(memory_.data(), memory_.size(), &config_, &cloud_), "amb_cloud_init");
-}
+PyDepthCloud::PyDepthCloud(const amb_cloud_config &config)
+    : cloud_(config, amb_cloud_check_config, amb_cloud_bytes_required, amb_cloud_init, "depth cloud") {}
 
 int PyDepthCloud::from_frame(const ::py::array_t<uint16_t, ::py::array::c_style> &depth, const ::py::object &rgb,
                              const ::py::object &box) {
@@ -47,7 +40,7 @@ int PyDepthCloud::from_frame(const ::py::array_t<uint16_t, ::py::array::c_style>
     amb_rgb_image colour_view{};
     if (!rgb.is_none()) {
         colour = rgb.cast<::py::array_t<uint8_t, ::py::array::c_style>>();
-        if (colour.ndim() != 3 || colour.shape(2) != 3) throw ::py::value_error("rgb must be a (height, width, 3) uint8 array");
+        if (colour.ndim() != 3 || colour.shape(2) != 3) amb::py::invalid_argument("rgb must be a (height, width, 3) uint8 array");
         colour_view = {colour.data(), static_cast<int32_t>(colour.shape(1)), static_cast<int32_t>(colour.shape(0)),
                        static_cast<int32_t>(3 * colour.shape(1))};
     }
@@ -56,18 +49,18 @@ int PyDepthCloud::from_frame(const ::py::array_t<uint16_t, ::py::array::c_style>
     int status;
     {
         ::py::gil_scoped_release release;
-        status = amb_cloud_from_frame(cloud_, &image, rgb.is_none() ? nullptr : &colour_view,
+        status = amb_cloud_from_frame(cloud_.handle, &image, rgb.is_none() ? nullptr : &colour_view,
                                       box.is_none() ? nullptr : &box_value);
     }
-    check(status, amb_cloud_last_error(cloud_));
-    return amb_cloud_size(cloud_);
+    check(status, amb_cloud_last_error(cloud_.handle));
+    return amb_cloud_size(cloud_.handle);
 }
 
 double PyDepthCloud::depth_quantile(const ::py::array_t<uint16_t, ::py::array::c_style> &depth, const amb_pixel_rect &rect,
                                     double fraction) {
     const amb_depth_image image = depth_view(depth);
     double depth_m = 0;
-    check(amb_cloud_depth_quantile(cloud_, &image, &rect, fraction, &depth_m), amb_cloud_last_error(cloud_));
+    check(amb_cloud_depth_quantile(cloud_.handle, &image, &rect, fraction, &depth_m), amb_cloud_last_error(cloud_.handle));
     return depth_m;
 }
 

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "aligned_memory.hpp"
 #include "amb/amb.h"
+#include "component.hpp"
 
 namespace amb::py {
 
@@ -22,14 +22,12 @@ public:
     double depth_quantile(const ::pybind11::array_t<uint16_t, ::pybind11::array::c_style> &depth,
                           const amb_pixel_rect &rect, double fraction);
 
-    const amb_cloud *handle() const { return cloud_; }
-    const amb_cloud_config &config() const { return config_; }
-    std::size_t memory_bytes() const { return memory_.size(); }
+    const amb_cloud *handle() const { return cloud_.handle; }
+    const amb_cloud_config &config() const { return cloud_.config; }
+    std::size_t memory_bytes() const { return cloud_.bytes(); }
 
 private:
-    amb_cloud_config config_;
-    AlignedMemory memory_;
-    amb_cloud *cloud_ = nullptr;
+    OwnedComponent<amb_cloud, amb_cloud_config> cloud_;
 };
 
 // A read-only view of n rows of `columns` values of T owned by `owner` (no copy).

@@ -1,29 +1,25 @@
-// component.hpp: a libcore component's memory and handle for a Python object, created from a configuration
-// that is checked first (so that a bad one raises CoreError with libcore's reason).
+// component.hpp: a libcore component's memory and handle for a Python object: firmware_host's
+// LibcoreComponent (the one owner of a component's memory), with its configuration checked by libcore first so
+// that a bad one raises CoreError with libcore's own status and reason.
 #pragma once
 
-#include "aligned_memory.hpp"
 #include "amb/core.h"
+#include "amb/host/libcore_component.hpp"
 #include "status.hpp"
 
 namespace amb::py {
 
 template <class Handle, class Config>
-struct OwnedComponent {
+struct OwnedComponent : amb::host::LibcoreComponent<Handle> {
     template <class Check, class Bytes, class Init>
-    OwnedComponent(const Config &c, Check check_config, Bytes bytes_required, Init init)
-        : config(c), memory(checked_bytes(c, check_config, bytes_required)) {
-        check(init(memory.data(), memory.size(), &config, &handle), "init");
-    }
-    template <class Check, class Bytes>
-    static std::size_t checked_bytes(const Config &c, Check check_config, Bytes bytes_required) {
+    OwnedComponent(const Config &c, Check check_config, Bytes bytes_required, Init init, const char *what)
+        : config(c) {
         char why[AMB_ERROR_TEXT_BYTES];
-        check(check_config(&c, why, sizeof why), why);
-        return bytes_required(&c);
+        check(check_config(&config, why, sizeof why), why);
+        raise(this->create(config, check_config, bytes_required, init, what));
     }
+    std::size_t bytes() const { return this->footprint.bytes; }
     Config config;
-    AlignedMemory memory;
-    Handle *handle = nullptr;
 };
 
 }  // namespace amb::py

@@ -1,9 +1,9 @@
 // epos.cpp: the EPOS path for the harness's simulated robot (Sec. 3.2.1): EposRobot, the CANopen master,
 // drives one simulated EPOS per joint over a socketpair in simulated time, and the nodes' motors are the
-// joints of a joint model written in Python (the MuJoCo world: harness/amb_harness/epos_sim_robot.py).
+// joints of a joint model written in Python (the MuJoCo world: harness/amb_harness/sim/epos_robot.py).
 //
 // A joint model has positions_at(time_s) -> angles (one per joint, radians, the encoder's frame) and
-// move(joint, target_rad, speed_rad_s); see firmware_host/epos/joint_model_motors.hpp for when each
+// move(joint, target_rad, speed_rad_s); see firmware_host/devices/epos/joint_model_motors.hpp for when each
 // takes effect. An exception in the model is kept, and every later call of the robot fails with it.
 //
 // SimulatedEposRobot is an amb_core.Robot: the behaviours of host.cpp drive it as the C++ Robot it is.
@@ -19,9 +19,10 @@
 #include <vector>
 
 #include "amb/host/robot.hpp"
-#include "amb/host/robot_config.hpp"
-#include "epos/simulated_drives.hpp"
-#include "epos/simulated_epos_robot.hpp"
+#include "config/robot_config.hpp"
+#include "devices/epos/simulated_drives.hpp"
+#include "devices/epos/simulated_epos_robot.hpp"
+#include "status.hpp"
 
 namespace py = pybind11;
 
@@ -71,13 +72,6 @@ private:
     std::size_t joints_;
     std::string error_;  // the first failure of the model
 };
-
-void raise(const Status &status) {
-    if (status) return;
-    if (status.code() == Status::Code::out_of_limits || status.code() == Status::Code::invalid_argument)
-        throw ::py::value_error(status.message());
-    throw std::runtime_error(status.message());
-}
 
 host::RobotConfig robot_config(const std::string &description) {
     host::RobotConfig config;
@@ -136,7 +130,7 @@ public:
 
     bool advance_until(double until_s) {
         const bool wrote = drives_->network->advance_until(until_s);
-        if (!model_.error().empty()) throw std::runtime_error("the simulated drives' joint model failed: " + model_.error());
+        if (!model_.error().empty()) throw BindingError(ErrorKind::fault, "the simulated drives' joint model failed: " + model_.error());
         return wrote;
     }
     double now_s() { return drives_->network->now_s(); }
@@ -154,7 +148,7 @@ private:
 
 void check_per_joint(const host::Robot &robot, const std::vector<double> &values, const char *what) {
     if (values.size() != robot.joint_count())
-        throw ::py::value_error(std::string(what) + ": expected " + std::to_string(robot.joint_count()) +
+        amb::py::invalid_argument(std::string(what) + ": expected " + std::to_string(robot.joint_count()) +
                                 " values (one per joint), got " + std::to_string(values.size()));
 }
 

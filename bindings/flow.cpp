@@ -18,7 +18,7 @@ namespace {
 using GreyArray = ::py::array_t<std::uint8_t, ::py::array::c_style | ::py::array::forcecast>;
 
 amb_grey_image grey_view(const GreyArray &image) {
-    if (image.ndim() != 2) throw ::py::value_error("a grey image must be a 2-D uint8 array");
+    if (image.ndim() != 2) amb::py::invalid_argument("a grey image must be a 2-D uint8 array");
     return {image.data(), static_cast<int32_t>(image.shape(1)), static_cast<int32_t>(image.shape(0)),
             static_cast<int32_t>(image.shape(1))};
 }
@@ -27,14 +27,14 @@ amb_flow_kernel kernel_named(const std::string &name) {
     for (amb_flow_kernel k : {AMB_FLOW_KERNEL_AUTO, AMB_FLOW_KERNEL_SCALAR, AMB_FLOW_KERNEL_SSE2, AMB_FLOW_KERNEL_AVX2,
                               AMB_FLOW_KERNEL_NEON})
         if (name == amb_flow_kernel_name(k)) return k;
-    throw ::py::value_error("kernel '" + name + "' is not one of auto, scalar, sse2, avx2, neon");
+    amb::py::invalid_argument("kernel '" + name + "' is not one of auto, scalar, sse2, avx2, neon");
 }
 
 amb_flow_subpixel subpixel_named(const std::string &name) {
     if (name == "none") return AMB_FLOW_SUBPIXEL_NONE;
     if (name == "parabola") return AMB_FLOW_SUBPIXEL_PARABOLA;
     if (name == "equiangular") return AMB_FLOW_SUBPIXEL_EQUIANGULAR;
-    throw ::py::value_error("subpixel '" + name + "' is not one of none, parabola, equiangular");
+    amb::py::invalid_argument("subpixel '" + name + "' is not one of none, parabola, equiangular");
 }
 
 class PyBlockFlow {
@@ -43,7 +43,7 @@ public:
                 int still_margin, bool normalise_brightness)
         : flow_(amb_block_flow_config{width, height, radius, kernel_named(kernel), subpixel_named(subpixel), still_margin,
                                       normalise_brightness ? 1 : 0},
-                amb_block_flow_check_config, amb_block_flow_bytes_required, amb_block_flow_init) {}
+                amb_block_flow_check_config, amb_block_flow_bytes_required, amb_block_flow_init, "block flow") {}
 
     void push(const GreyArray &frame) {
         const amb_grey_image view = grey_view(frame);
@@ -87,7 +87,7 @@ public:
     PyWaveDetector(int blocks_x, int blocks_y, int max_frames, int max_delays, double lambda_hand, int block_size_px,
                    int smoothing_frames)
         : wave_(amb_wave_config{blocks_x, blocks_y, block_size_px, max_frames, max_delays, lambda_hand, smoothing_frames},
-                amb_wave_check_config, amb_wave_bytes_required, amb_wave_init) {}
+                amb_wave_check_config, amb_wave_bytes_required, amb_wave_init, "wave detector") {}
 
     void begin() { amb_wave_begin(wave_.handle); }
 
@@ -127,7 +127,7 @@ public:
 
     ::py::tuple ncc_curve(double frequency_hz, double start_time_s, double cycles, int delays, int block) {
         const amb_wave_signal signal{frequency_hz, start_time_s, cycles, delays};
-        if (delays < 1) throw ::py::value_error("delays must be >= 1");
+        if (delays < 1) amb::py::invalid_argument("delays must be >= 1");
         const std::vector<::py::ssize_t> shape{delays};
         ::py::array_t<float> x(shape), y(shape);
         check(amb_wave_ncc_curve(wave_.handle, &signal, block, x.mutable_data(), y.mutable_data()),
@@ -151,10 +151,10 @@ class PyTemplateTracker {
 public:
     PyTemplateTracker(int width, int height, int max_template_pixels, int search_radius, double min_score)
         : tracker_(amb_template_tracker_config{width, height, max_template_pixels, search_radius, min_score},
-                   amb_template_tracker_check_config, amb_template_tracker_bytes_required, amb_template_tracker_init) {}
+                   amb_template_tracker_check_config, amb_template_tracker_bytes_required, amb_template_tracker_init, "template tracker") {}
 
     void set(const GreyArray &image, const std::vector<int> &box, ::py::object mask) {
-        if (box.size() != 4) throw ::py::value_error("box must be (x, y, width, height)");
+        if (box.size() != 4) amb::py::invalid_argument("box must be (x, y, width, height)");
         const amb_grey_image view = grey_view(image);
         const amb_pixel_box b{box[0], box[1], box[2], box[3]};
         if (mask.is_none()) {
@@ -163,7 +163,7 @@ public:
         }
         const GreyArray m = mask.cast<GreyArray>();
         if (m.ndim() != 2 || m.shape(0) != box[3] || m.shape(1) != box[2])
-            throw ::py::value_error("mask must be a (height, width) array of the box");
+            amb::py::invalid_argument("mask must be a (height, width) array of the box");
         check(amb_template_tracker_set(tracker_.handle, &view, b, m.data(), static_cast<int32_t>(m.shape(1))),
               amb_template_tracker_last_error(tracker_.handle));
     }
@@ -193,7 +193,7 @@ void bind_flow(::py::module_ &m) {
           ::py::arg("kernel"), "whether the block-flow kernel (auto, scalar, sse2, avx2, neon) runs on this CPU");
 
     m.def("grey_from_rgb", [](::py::array_t<std::uint8_t, ::py::array::c_style | ::py::array::forcecast> rgb) {
-        if (rgb.ndim() != 3 || rgb.shape(2) != 3) throw ::py::value_error("rgb must be a (height, width, 3) uint8 array");
+        if (rgb.ndim() != 3 || rgb.shape(2) != 3) amb::py::invalid_argument("rgb must be a (height, width, 3) uint8 array");
         const auto height = rgb.shape(0), width = rgb.shape(1);
         ::py::array_t<std::uint8_t> grey({height, width});
         check(amb_grey_from_rgb(rgb.data(), static_cast<int32_t>(width), static_cast<int32_t>(height),

@@ -1,9 +1,9 @@
 // hand_tracker.cpp: Python face of firmware_host's HandTracker (Sec. 4.2.3): the hand's model built and
 // tracked frame by frame from numpy depth (and colour) images.
 //
-// Keyword options override hand_tracker_defaults(): phi_model_deg, d_max_m, merge_normal_angle_deg, confirm_count, confirm_merges,
+// Keyword options override hand_tracker_defaults(), in SI units: phi_model_rad, d_max_m, merge_normal_angle_rad, confirm_count, confirm_merges,
 // capacity, max_depth_step_m, erosion_radius_px, normal_smoothing_px, subpixel_matching, model_normals,
-// coarse_stride, fine_max_distance_m, max_distance_m, max_normal_angle_deg, rect_padding_px, near_quantile,
+// coarse_stride, fine_max_distance_m, max_distance_m, max_normal_angle_rad, rect_padding_px, near_quantile,
 // near_margin_m.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -13,7 +13,7 @@
 #include <memory>
 #include <string>
 
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "arrays.hpp"
 #include "behaviour_settings.hpp"
 #include "cloud.hpp"
@@ -31,21 +31,15 @@ using DepthArray = ::py::array_t<uint16_t, ::py::array::c_style>;
 using RgbArray = ::py::array_t<uint8_t, ::py::array::c_style>;
 using FloatArray = ::py::array_t<float, ::py::array::c_style | ::py::array::forcecast>;
 
-void check_host(const host::Status &status) {
-    if (status.is_ok()) return;
-    if (status.code() == host::Status::Code::invalid_argument) throw ::py::value_error(status.message());
-    throw std::runtime_error(status.message());
-}
-
 host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_depth_m, double max_depth_m,
                                     const ::py::dict &options) {
     host::HandTrackerConfig c = host::hand_tracker_defaults(camera, min_depth_m, max_depth_m);
     for (const auto &item : options) {
         const std::string key = item.first.cast<std::string>();
         const ::py::handle value = item.second;
-        if (key == "phi_model_deg") c.phi_model_rad = value.cast<double>() * M_PI / 180.0;
+        if (key == "phi_model_rad") c.phi_model_rad = value.cast<double>();
         else if (key == "d_max_m") c.surfels.d_max_m = value.cast<double>();
-        else if (key == "merge_normal_angle_deg") c.surfels.max_normal_angle_rad = value.cast<double>() * M_PI / 180.0;
+        else if (key == "merge_normal_angle_rad") c.surfels.max_normal_angle_rad = value.cast<double>();
         else if (key == "confirm_count") c.surfels.confirm_count = value.cast<int>();
         else if (key == "confirm_merges") c.surfels.confirm_merges = value.cast<int>();
         else if (key == "capacity") c.surfels.capacity = value.cast<int>();
@@ -57,20 +51,20 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
         else if (key == "coarse_stride") c.icp.coarse_stride = value.cast<int>();
         else if (key == "fine_max_distance_m") c.icp.fine_max_distance_m = value.cast<double>();
         else if (key == "max_distance_m") c.icp.max_distance_m = value.cast<double>();
-        else if (key == "max_normal_angle_deg") c.icp.max_normal_angle_rad = value.cast<double>() * M_PI / 180.0;
+        else if (key == "max_normal_angle_rad") c.icp.max_normal_angle_rad = value.cast<double>();
         else if (key == "rect_padding_px") c.rect_padding_px = value.cast<int>();
         else if (key == "near_quantile") c.near_quantile = value.cast<double>();
         else if (key == "near_margin_m") c.near_margin_m = value.cast<double>();
-        else throw ::py::value_error("HandTracker: unknown option '" + key + "'");
+        else amb::py::invalid_argument("HandTracker: unknown option '" + key + "'");
     }
     return c;
 }
 
 ::py::dict config_out(const host::HandTrackerConfig &c) {
     ::py::dict d;
-    d["phi_model_deg"] = c.phi_model_rad * 180.0 / M_PI;
+    d["phi_model_rad"] = c.phi_model_rad;
     d["d_max_m"] = c.surfels.d_max_m;
-    d["merge_normal_angle_deg"] = c.surfels.max_normal_angle_rad * 180.0 / M_PI;
+    d["merge_normal_angle_rad"] = c.surfels.max_normal_angle_rad;
     d["confirm_count"] = c.surfels.confirm_count;
     d["confirm_merges"] = c.surfels.confirm_merges;
     d["capacity"] = c.surfels.capacity;
@@ -86,7 +80,7 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
     d["max_iterations"] = c.icp.max_iterations;
     d["converged_rotation_rad"] = c.icp.converged_rotation_rad;
     d["converged_translation_m"] = c.icp.converged_translation_m;
-    d["max_normal_angle_deg"] = c.icp.max_normal_angle_rad * 180.0 / M_PI;
+    d["max_normal_angle_rad"] = c.icp.max_normal_angle_rad;
     d["rect_padding_px"] = c.rect_padding_px;
     d["near_quantile"] = c.near_quantile;
     d["near_margin_m"] = c.near_margin_m;
@@ -99,14 +93,14 @@ public:
         : config_(config), tracker_(std::move(tracker)) {}
     PyHandTracker(const amb_intrinsics &camera, double min_depth_m, double max_depth_m, const ::py::dict &options)
         : config_(config_from(camera, min_depth_m, max_depth_m, options)) {
-        check_host(host::HandTracker::make(config_, tracker_));
+        raise(host::HandTracker::make(config_, tracker_));
     }
 
     void start(const DepthArray &depth, const ::py::object &rgb, const std::tuple<int, int, int, int> &rect) {
         const host::Frame frame = frame_of(depth, rgb, 0.0);
         const amb_pixel_rect r{std::get<0>(rect), std::get<1>(rect), std::get<2>(rect), std::get<3>(rect)};
         ::py::gil_scoped_release release;
-        check_host(tracker_->start(frame, r));
+        raise(tracker_->start(frame, r));
     }
 
     // True when the hand was tracked (the pose moved), false when lost (the pose kept).
@@ -115,24 +109,24 @@ public:
         host::HandObservation observation;
         {
             ::py::gil_scoped_release release;
-            check_host(tracker_->track(frame, observation));
+            raise(tracker_->track(frame, observation));
         }
         return observation.visible;
     }
 
     bool merge_if_turned() {
         bool merged = false;
-        check_host(tracker_->merge_if_turned(merged));
+        raise(tracker_->merge_if_turned(merged));
         return merged;
     }
-    void merge() { check_host(tracker_->merge()); }
-    void mark_places() { check_host(tracker_->mark_places()); }
+    void merge() { raise(tracker_->merge()); }
+    void mark_places() { raise(tracker_->mark_places()); }
     void observe_left_behind(const DepthArray &depth, double tolerance_m) {
-        check_host(tracker_->observe_left_behind(frame_of(depth, ::py::none(), 0.0), tolerance_m));
+        raise(tracker_->observe_left_behind(frame_of(depth, ::py::none(), 0.0), tolerance_m));
     }
     int remove_left_behind() {
         int removed = 0;
-        check_host(tracker_->remove_left_behind(removed));
+        raise(tracker_->remove_left_behind(removed));
         return removed;
     }
 
@@ -143,7 +137,7 @@ private:
     host::Frame frame_of(const DepthArray &depth, const ::py::object &rgb, double time_s) {
         const amb_intrinsics &k = config_.cloud.camera;
         if (depth.ndim() != 2 || depth.shape(0) != k.height || depth.shape(1) != k.width)
-            throw ::py::value_error("depth must be a (" + std::to_string(k.height) + ", " + std::to_string(k.width) + ") uint16 array");
+            amb::py::invalid_argument("depth must be a (" + std::to_string(k.height) + ", " + std::to_string(k.width) + ") uint16 array");
         host::Frame frame;
         frame.depth_mm = depth.data();
         frame.width = k.width;
@@ -152,7 +146,7 @@ private:
         if (!rgb.is_none()) {
             rgb_ = rgb.cast<RgbArray>();
             if (rgb_.ndim() != 3 || rgb_.shape(0) != k.height || rgb_.shape(1) != k.width || rgb_.shape(2) != 3)
-                throw ::py::value_error("rgb must be a (height, width, 3) uint8 array");
+                amb::py::invalid_argument("rgb must be a (height, width, 3) uint8 array");
             frame.rgb = rgb_.data();
         }
         return frame;
@@ -193,18 +187,18 @@ void bind_hand_tracker(::py::module_ &m) {
              ::py::arg("camera"), ::py::arg("min_depth_m") = 0.4, ::py::arg("max_depth_m") = 4.0)
         .def_static("from_models", [](const std::string &robot_file, const std::string &folder_path) {
             host::RobotConfig robot;
-            check_host(host::load_robot_config(robot_file, robot));
+            raise(host::load_robot_config(robot_file, robot));
             host::BehaviourSettings settings;
-            check_host(host::read_behaviour_settings(robot, "", settings));
+            raise(host::read_behaviour_settings(robot, "", settings));
             host::ModelsFolder folder;
-            check_host(folder.open(folder_path, true));
+            raise(folder.open(folder_path, true));
             host::LayerRecord record;
-            check_host(folder.finished("hand_model", record));
+            raise(folder.finished("hand_model", record));
             const host::CameraConfig &k = robot.camera;
             const amb_intrinsics camera{k.fx, k.fy, k.cx, k.cy, k.width, k.height};
             const host::HandTrackerConfig config = host::hand_tracker_config(robot, camera, settings.hand_model);
             std::unique_ptr<host::HandTracker> tracker;
-            check_host(host::load_hand_tracker(folder, record, config, tracker));
+            raise(host::load_hand_tracker(folder, record, config, tracker));
             return new PyHandTracker(config, std::move(tracker));
         }, ::py::arg("robot_file"), ::py::arg("folder"),
            "the hand model a chain's hand_model layer left in its models folder, tracking on from where it ended "
@@ -280,7 +274,7 @@ void bind_hand_tracker(::py::module_ &m) {
                              const ::py::array_t<int32_t, ::py::array::c_style | ::py::array::forcecast> &confirmations) {
             const ::py::ssize_t n = radii.size();
             if (positions.size() != 3 * n || normals.size() != 3 * n || colours.size() != 3 * n || confirmations.size() != n)
-                throw ::py::value_error("set_model: positions, normals, colours (n, 3) and radii, confirmations (n)");
+                amb::py::invalid_argument("set_model: positions, normals, colours (n, 3) and radii, confirmations (n)");
             amb_surfel_model *s = t.tracker().model();
             check(amb_surfel_model_set(s, static_cast<int32_t>(n), positions.data(), normals.data(), radii.data(),
                                        colours.data(), confirmations.data()),

@@ -9,12 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "behaviour_settings.hpp"
 #include "centre_hand.hpp"
 #include "layer_configs.hpp"
 #include "locate_hand_with_wave.hpp"
 #include "python_devices.hpp"
+#include "status.hpp"
 
 namespace py = pybind11;
 
@@ -22,10 +23,6 @@ namespace amb::py {
 namespace {
 
 using host::Status;
-
-void check(const Status &status) {
-    if (!status) throw std::runtime_error(status.message());
-}
 
 // The robot description and its behaviour settings with overrides (TOML text) merged over them.
 struct Described {
@@ -35,8 +32,8 @@ struct Described {
 
 Described described(const std::string &robot_file, const std::string &overrides) {
     Described d;
-    check(host::load_robot_config(robot_file, d.robot));
-    check(host::read_behaviour_settings(d.robot, overrides, d.settings));
+    raise(host::load_robot_config(robot_file, d.robot));
+    raise(host::read_behaviour_settings(d.robot, overrides, d.settings));
     return d;
 }
 
@@ -91,9 +88,9 @@ void bind_host(::py::module_ &m) {
         host::Camera &c = camera_argument.camera();
         const Described d = described(robot_file, overrides);
         std::unique_ptr<host::LocateHandWithWave> locate;
-        check(host::LocateHandWithWave::create(host::locate_hand_config(d.robot, c.intrinsics(), d.settings.find_hand), locate));
+        raise(host::LocateHandWithWave::create(host::locate_hand_config(d.robot, c.intrinsics(), d.settings.find_hand), locate));
         host::HandLocation location;
-        check(locate->locate(r.robot(), c, location));
+        raise(locate->locate(r.robot(), c, location));
         return location_dict(location);
     }, ::py::arg("robot"), ::py::arg("camera"), ::py::arg("robot_file"), ::py::arg("overrides") = "",
        "LocateHandWithWave (Sec. 4.2.1) as the robot description configures it; a dict of the outcome, box and NCC maps");
@@ -105,9 +102,9 @@ void bind_host(::py::module_ &m) {
         host::Camera &c = camera_argument.camera();
         const Described d = described(robot_file, overrides);
         std::unique_ptr<host::CentreHand> behaviour;
-        check(host::CentreHand::create(host::centre_hand_config(d.robot, c.intrinsics(), d.settings), behaviour));
+        raise(host::CentreHand::create(host::centre_hand_config(d.robot, c.intrinsics(), d.settings), behaviour));
         host::CentringResult result;
-        check(behaviour->run(r.robot(), c, result));
+        raise(behaviour->run(r.robot(), c, result));
         ::py::dict out;
         out["centred"] = result.centred;
         out["reason"] = result.reason;

@@ -17,14 +17,14 @@ namespace {
 using FloatRows = ::py::array_t<float, ::py::array::c_style | ::py::array::forcecast>;
 
 int32_t rows_of_three(const FloatRows &a, const char *name) {
-    if (a.ndim() != 2 || a.shape(1) != 3) throw ::py::value_error(std::string(name) + " must be an (n, 3) array");
+    if (a.ndim() != 2 || a.shape(1) != 3) amb::py::invalid_argument(std::string(name) + " must be an (n, 3) array");
     return static_cast<int32_t>(a.shape(0));
 }
 
 int32_t matched_rows(const FloatRows &a, const FloatRows &b, const char *a_name, const char *b_name) {
     const int32_t n = rows_of_three(a, a_name);
     if (rows_of_three(b, b_name) != n)
-        throw ::py::value_error(std::string(a_name) + " and " + b_name + " must have the same number of rows");
+        amb::py::invalid_argument(std::string(a_name) + " and " + b_name + " must have the same number of rows");
     return n;
 }
 
@@ -39,7 +39,7 @@ struct IcpResult {
 class PyProjectiveIcp {
 public:
     explicit PyProjectiveIcp(const amb_icp_config &config)
-        : icp_(config, amb_icp_check_config, amb_icp_bytes_required, amb_icp_init) {}
+        : icp_(config, amb_icp_check_config, amb_icp_bytes_required, amb_icp_init, "ICP") {}
 
     // Lost and not converged are results, not exceptions; bad arguments raise CoreError.
     IcpResult align(const FloatRows &positions, const FloatRows &normals, const PyDepthCloud &frame,
@@ -58,7 +58,7 @@ public:
         return {transform_out(result.T_cam_model), result.residual_m, result.inliers, result.visible,
                 result.iterations, result.converged != 0, result.lost != 0, amb_status_name(status)};
     }
-    std::size_t memory_bytes() const { return icp_.memory.size(); }
+    std::size_t memory_bytes() const { return icp_.bytes(); }
 
 private:
     OwnedComponent<amb_icp, amb_icp_config> icp_;

@@ -14,6 +14,7 @@
 #include "models/dh_table.hpp"
 #include "models/model_json.hpp"
 #include "models/urdf.hpp"
+#include "status.hpp"
 
 namespace py = pybind11;
 
@@ -23,10 +24,6 @@ namespace {
 using Array = DoubleArray;
 using amb::host::IdentifyKinematics;
 using amb::host::IdentifyKinematicsConfig;
-
-void raise_unless(const amb::host::Status &status) {
-    if (!status) throw std::runtime_error(status.message());
-}
 
 Array vector_out(const std::vector<double> &v) { return amb::py::vector_out(v.data(), v.size()); }
 
@@ -60,10 +57,10 @@ public:
             else if (key == "reference_frames") config.reference_frames = value.cast<int>();
             else if (key == "max_lost_frames") config.max_lost_frames = value.cast<int>();
             else if (key == "max_poses_per_sweep") config.max_poses_per_sweep = value.cast<int>();
-            else throw ::py::value_error("IdentifyKinematics: unknown setting '" + key + "'");
+            else amb::py::invalid_argument("IdentifyKinematics: unknown setting '" + key + "'");
         }
         std::vector<double> start(initial.data(), initial.data() + initial.size());
-        raise_unless(IdentifyKinematics::make(config, start, behaviour_));
+        raise(IdentifyKinematics::make(config, start, behaviour_));
     }
 
     // Returns (targets, max_speeds) when a move starts, else None.
@@ -113,15 +110,15 @@ public:
 
     std::string model_json() const { return amb::host::model_to_json(model()); }
     void write_model(const std::string &json_path, const std::string &dh_path, const std::string &urdf_path) const {
-        raise_unless(amb::host::write_model_json(model(), json_path));
-        raise_unless(amb::host::write_dh_table(model(), dh_path));
-        raise_unless(amb::host::write_urdf(model(), urdf_path));
+        raise(amb::host::write_model_json(model(), json_path));
+        raise(amb::host::write_dh_table(model(), dh_path));
+        raise(amb::host::write_urdf(model(), urdf_path));
     }
 
 private:
     const amb::host::KinematicModel &model() const {
         if (behaviour_->progress() != IdentifyKinematics::Progress::done)
-            throw std::runtime_error("IdentifyKinematics: the model is not complete (" + progress() + ")");
+            throw BindingError(ErrorKind::fault, "IdentifyKinematics: the model is not complete (" + progress() + ")");
         return behaviour_->model();
     }
     std::unique_ptr<IdentifyKinematics> behaviour_;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "aligned_memory.hpp"
+#include "component.hpp"
 #include "arrays.hpp"
 #include "amb/amb.h"
 #include "status.hpp"
@@ -31,7 +31,7 @@ const char *type_name(int32_t type) { return type == AMB_JOINT_PRISMATIC ? "pris
 int32_t type_from(const std::string &name) {
     if (name == "revolute") return AMB_JOINT_REVOLUTE;
     if (name == "prismatic") return AMB_JOINT_PRISMATIC;
-    throw ::py::value_error("joint type must be 'revolute' or 'prismatic', not '" + name + "'");
+    amb::py::invalid_argument("joint type must be 'revolute' or 'prismatic', not '" + name + "'");
 }
 
 const char *kind_name(int32_t kind) {
@@ -42,82 +42,69 @@ const char *kind_name(int32_t kind) {
     }
 }
 
-template <class Config>
-std::size_t checked_bytes(int (*check)(const Config *, char *, size_t), size_t (*bytes)(const Config *),
-                          const Config &config) {
-    char why[AMB_ERROR_TEXT_BYTES];
-    amb::py::check(check(&config, why, sizeof why), why);
-    return bytes(&config);
-}
-
 class PyAxisFit {
 public:
     PyAxisFit(int max_poses, double min_rotation_rad, bool angles_from_readings)
-        : config_{max_poses, min_rotation_rad, angles_from_readings ? 1 : 0},
-          memory_(checked_bytes(amb_axis_fit_check_config, amb_axis_fit_bytes_required, config_)) {
-        check(amb_axis_fit_init(memory_.data(), memory_.size(), &config_, &fit_), "amb_axis_fit_init");
-    }
+        : fit_(amb_axis_fit_config{max_poses, min_rotation_rad, angles_from_readings ? 1 : 0}, amb_axis_fit_check_config,
+               amb_axis_fit_bytes_required, amb_axis_fit_init, "axis fit") {}
 
-    void reset() { amb_axis_fit_reset(fit_); }
+    void reset() { amb_axis_fit_reset(fit_.handle); }
 
     void add(const Array &T_cam_hand, double reading) {
         const std::array<double, 16> m = transform_in(T_cam_hand, "T_cam_hand");
-        check(amb_axis_fit_add(fit_, m.data(), reading), amb_axis_fit_last_error(fit_));
+        check(amb_axis_fit_add(fit_.handle, m.data(), reading), amb_axis_fit_last_error(fit_.handle));
     }
 
-    int count() const { return amb_axis_fit_count(fit_); }
+    int count() const { return amb_axis_fit_count(fit_.handle); }
 
     amb_axis_estimate solve(::py::object reference_point) {
         amb_axis_estimate e{};
         int status;
         if (reference_point.is_none()) {
-            status = amb_axis_fit_solve(fit_, nullptr, &e);
+            status = amb_axis_fit_solve(fit_.handle, nullptr, &e);
         } else {
             const std::array<double, 3> p = vec3_in(reference_point.cast<Array>(), "reference_point");
-            status = amb_axis_fit_solve(fit_, p.data(), &e);
+            status = amb_axis_fit_solve(fit_.handle, p.data(), &e);
         }
-        check(status, amb_axis_fit_last_error(fit_));
+        check(status, amb_axis_fit_last_error(fit_.handle));
         return e;
     }
 
 private:
-    amb_axis_fit_config config_;
-    AlignedMemory memory_;
-    amb_axis_fit *fit_ = nullptr;
+    OwnedComponent<amb_axis_fit, amb_axis_fit_config> fit_;
 };
 
 class PyChain {
 public:
     explicit PyChain(int max_joints)
-        : config_{max_joints}, memory_(checked_bytes(amb_chain_check_config, amb_chain_bytes_required, config_)) {
-        check(amb_chain_init(memory_.data(), memory_.size(), &config_, &chain_), "amb_chain_init");
-    }
+        : chain_(amb_chain_config{max_joints}, amb_chain_check_config, amb_chain_bytes_required, amb_chain_init,
+                 "kinematic chain") {}
 
     void set(const std::vector<amb_joint> &joints, const Array &T_cam_hand_reference) {
         const std::array<double, 16> m = transform_in(T_cam_hand_reference, "T_cam_hand_reference");
-        check(amb_chain_set(chain_, joints.data(), static_cast<int32_t>(joints.size()), m.data()),
-              amb_chain_last_error(chain_));
+        check(amb_chain_set(chain_.handle, joints.data(), static_cast<int32_t>(joints.size()), m.data()),
+              amb_chain_last_error(chain_.handle));
     }
 
-    int joint_count() const { return amb_chain_joint_count(chain_); }
+    int joint_count() const { return amb_chain_joint_count(chain_.handle); }
 
     std::vector<amb_joint> joints() const {
         std::vector<amb_joint> out(joint_count());
-        for (int32_t i = 0; i < joint_count(); ++i) amb_chain_joint(chain_, i, &out[i]);
+        for (int32_t i = 0; i < joint_count(); ++i) amb_chain_joint(chain_.handle, i, &out[i]);
         return out;
     }
 
     Array forward(const Array &readings) {
         const std::vector<double> q = vector_in(readings, joint_count(), "readings");
         double t[16];
-        check(amb_chain_forward(chain_, q.data(), t), amb_chain_last_error(chain_));
+        check(amb_chain_forward(chain_.handle, q.data(), t), amb_chain_last_error(chain_.handle));
         return transform_out(t);
     }
 
     std::vector<amb_joint> axes(const Array &readings) {
         const std::vector<double> q = vector_in(readings, joint_count(), "readings");
         std::vector<amb_joint> out(joint_count());
-        check(amb_chain_axes(chain_, q.data(), out.data()), amb_chain_last_error(chain_));
+        check(amb_chain_axes(chain_.handle, q.data(), out.data()), amb_chain_last_error(chain_.handle));
         return out;
     }
 
@@ -132,29 +119,28 @@ public:
         int status;
         {
             ::py::gil_scoped_release release;
-            status = amb_chain_inverse(chain_, t.data(), lo.data(), hi.data(), &options, q.data(), &result);
+            status = amb_chain_inverse(chain_.handle, t.data(), lo.data(), hi.data(), &options, q.data(), &result);
         }
-        if (status != AMB_OK && status != AMB_E_NOT_CONVERGED) check(status, amb_chain_last_error(chain_));
+        if (status != AMB_OK && status != AMB_E_NOT_CONVERGED) check(status, amb_chain_last_error(chain_.handle));
         return ::py::make_tuple(vector_out(q.data(), n), status == AMB_OK, result);
     }
 
     ::py::tuple to_dh() {
         std::vector<amb_dh_row> rows(joint_count());
         double base[16], tool[16];
-        check(amb_chain_to_dh(chain_, rows.data(), base, tool), amb_chain_last_error(chain_));
+        check(amb_chain_to_dh(chain_.handle, rows.data(), base, tool), amb_chain_last_error(chain_.handle));
         return ::py::make_tuple(rows, transform_out(base), transform_out(tool));
     }
 
     void set_dh(const std::vector<amb_dh_row> &rows, const Array &base, const Array &tool) {
         const std::array<double, 16> b = transform_in(base, "base"), t = transform_in(tool, "tool");
-        check(amb_chain_set_dh(chain_, rows.data(), static_cast<int32_t>(rows.size()), b.data(), t.data()),
-              amb_chain_last_error(chain_));
+        check(amb_chain_set_dh(chain_.handle, rows.data(), static_cast<int32_t>(rows.size()), b.data(), t.data()),
+              amb_chain_last_error(chain_.handle));
     }
 
 private:
     amb_chain_config config_;
-    AlignedMemory memory_;
-    amb_chain *chain_ = nullptr;
+    OwnedComponent<amb_chain, amb_chain_config> chain_;
 };
 
 amb_joint make_joint(const std::string &type, int robot_joint, const Array &direction, const Array &point,

@@ -8,7 +8,7 @@ if py.found() and pybind11_dep.found()
     declare_dependency(compile_args: '-DAMB_BINDINGS_WITH_OPENNI2')]} : {'sources': [], 'deps': []}
   amb_core_module = py.extension_module('amb_core',
     'module.cpp',
-    'aligned_memory.cpp',
+    'errors.cpp',
     'cloud.cpp',
     'icp.cpp',
     'surfel.cpp',

@@ -7,6 +7,7 @@
 namespace py = pybind11;
 
 namespace amb::py {
+void bind_errors(::py::module_ &m);
 void bind_cloud(::py::module_ &m);
 void bind_icp(::py::module_ &m);
 void bind_surfel(::py::module_ &m);
@@ -32,20 +33,7 @@ PYBIND11_MODULE(amb_core, m) {
     m.def("status_name", &amb_status_name, "the name of a libcore status code");
     m.attr("ALIGNMENT") = AMB_ALIGNMENT;
 
-    // CoreError(RuntimeError) with .status, the name of the libcore status code.
-    ::py::object core_error = ::py::reinterpret_steal<::py::object>(
-        PyErr_NewException("amb_core.CoreError", PyExc_RuntimeError, nullptr));
-    m.attr("CoreError") = core_error;
-    ::py::register_exception_translator([](std::exception_ptr p) {
-        try {
-            if (p) std::rethrow_exception(p);
-        } catch (const amb::py::CoreError &e) {
-            ::py::object type = ::py::module_::import("amb_core").attr("CoreError");
-            ::py::object error = type(e.what());
-            error.attr("status") = ::py::str(amb_status_name(e.status));
-            PyErr_SetObject(type.ptr(), error.ptr());
-        }
-    });
+    amb::py::bind_errors(m);
 
     amb::py::bind_cloud(m);
     amb::py::bind_icp(m);

@@ -1,4 +1,4 @@
-// openni2.cpp: the head camera through OpenNI2 (firmware_host/openni2) as an amb_core.Camera, so that the
+// openni2.cpp: the head camera through OpenNI2 (firmware_host/devices/openni2) as an amb_core.Camera, so that the
 // behaviours run from Python see exactly what amb-host would: a Kinect, an .oni recording or a fixture served
 // by the project's OpenNI2 driver ("amb-fixture:<folder>", run under with_fixture_driver.sh).
 #include <pybind11/numpy.h>
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "openni2_camera.hpp"
+#include "status.hpp"
 
 namespace py = pybind11;
 
@@ -24,7 +25,7 @@ void bind_openni2(::py::module_ &m) {
                  config.playback_speed = playback_speed;
                  std::unique_ptr<host::OpenNI2Camera> camera;
                  if (const host::Status status = host::OpenNI2Camera::open(config, camera); !status)
-                     throw std::runtime_error("OpenNI2Camera " + uri + ": " + status.message());
+                     raise(host::Status::error(status.code(), "OpenNI2Camera " + uri + ": " + status.message()));
                  return camera;
              }),
              ::py::arg("uri"), ::py::arg("playback_speed") = 1.0f)

@@ -50,14 +50,14 @@ class PyDirectL {
 public:
     PyDirectL(int max_dimensions, int max_rectangles)
         : direct_(amb_direct_config{max_dimensions, max_rectangles}, amb_direct_check_config, amb_direct_bytes_required,
-                  amb_direct_init) {}
+                  amb_direct_init, "DIRECT-L") {}
 
     // {"x", "value", "evaluations", "iterations", "rectangles", "stopped_by"}; running out of rectangles is a
     // result ("capacity"), not an error.
     ::py::dict minimise(const ::py::function &f, const DoubleArray &lower, const DoubleArray &upper, int max_evaluations,
                         double stop_value, double min_side, double epsilon) {
         if (lower.ndim() != 1 || upper.ndim() != 1 || lower.shape(0) != upper.shape(0))
-            throw ::py::value_error("lower and upper must be 1-D arrays of the same length");
+            amb::py::invalid_argument("lower and upper must be 1-D arrays of the same length");
         const int32_t n = static_cast<int32_t>(lower.shape(0));
         PythonObjective objective{f, ::py::array_t<double>(std::vector<::py::ssize_t>{n}), std::nullopt};
         const amb_direct_options options{max_evaluations, stop_value, min_side, epsilon};
@@ -76,7 +76,7 @@ public:
         d["stopped_by"] = stop_name(result.stopped_by);
         return d;
     }
-    std::size_t memory_bytes() const { return direct_.memory.size(); }
+    std::size_t memory_bytes() const { return direct_.bytes(); }
 
 private:
     OwnedComponent<amb_direct, amb_direct_config> direct_;

@@ -9,6 +9,7 @@
 #include "arrays.hpp"
 #include "kdtree_icp.hpp"
 #include "point_cloud_ply.hpp"
+#include "status.hpp"
 
 namespace py = pybind11;
 
@@ -17,19 +18,9 @@ namespace {
 
 using FloatArray = ::py::array_t<float, ::py::array::c_style | ::py::array::forcecast>;
 
-void check(const host::Status &status) {
-    if (status.is_ok()) return;
-    if (status.code() == host::Status::Code::io_error) {
-        PyErr_SetString(PyExc_OSError, status.message().c_str());
-        throw ::py::error_already_set();
-    }
-    if (status.code() == host::Status::Code::invalid_argument) throw ::py::value_error(status.message());
-    throw std::runtime_error(status.message());
-}
-
 std::vector<float> rows_in(const FloatArray &a, int columns, const char *name) {
     if (a.ndim() != 2 || a.shape(1) != columns)
-        throw ::py::value_error(std::string(name) + " must be an (n, " + std::to_string(columns) + ") array");
+        amb::py::invalid_argument(std::string(name) + " must be an (n, " + std::to_string(columns) + ") array");
     return std::vector<float>(a.data(), a.data() + a.size());
 }
 
@@ -55,7 +46,7 @@ host::PointCloud cloud_in(const FloatArray &points, const ::py::object &normals,
     host::KdTreeIcpOptions options;
     if (method == "point-to-plane") options.method = host::IcpMethod::point_to_plane;
     else if (method == "point-to-point") options.method = host::IcpMethod::point_to_point;
-    else throw ::py::value_error("method must be 'point-to-plane' or 'point-to-point', not '" + method + "'");
+    else amb::py::invalid_argument("method must be 'point-to-plane' or 'point-to-point', not '" + method + "'");
     options.max_distance_m = max_distance_m;
     options.max_iterations = max_iterations;
     const auto init = transform_in(T_init, "T_init");
@@ -64,8 +55,8 @@ host::PointCloud cloud_in(const FloatArray &points, const ::py::object &normals,
     host::RegistrationResult result;
     {
         ::py::gil_scoped_release release;
-        check(icp.set_target(target_cloud));
-        check(icp.align(source_cloud, Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(init.data()), result));
+        raise(icp.set_target(target_cloud));
+        raise(icp.align(source_cloud, Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(init.data()), result));
     }
     double transform[16];
     Eigen::Map<Eigen::Matrix<double, 4, 4, Eigen::RowMajor>> row_major(transform);
@@ -88,7 +79,7 @@ void bind_registration(::py::module_ &m) {
           "kd-tree ICP (Eq. 5.2 or point-to-plane): the transform mapping source points into the target's frame");
     m.def("read_point_cloud_ply", [](const std::string &path) {
         host::PointCloud cloud;
-        check(host::read_point_cloud_ply(path, cloud));
+        raise(host::read_point_cloud_ply(path, cloud));
         return ::py::make_tuple(rows_out(cloud.points, 3),
                                 cloud.normals.empty() ? ::py::object(::py::none()) : ::py::object(rows_out(cloud.normals, 3)));
     }, ::py::arg("path"), "(points, normals or None) of a PLY file's vertices");
@@ -101,12 +92,12 @@ void bind_registration(::py::module_ &m) {
         model.radii.assign(radii.data(), radii.data() + radii.size());
         model.colours.assign(colours.data(), colours.data() + colours.size());
         model.confirmations.assign(confirmations.data(), confirmations.data() + confirmations.size());
-        check(host::write_surfel_ply(path, model));
+        raise(host::write_surfel_ply(path, model));
     }, ::py::arg("path"), ::py::arg("positions"), ::py::arg("normals"), ::py::arg("radii"), ::py::arg("colours"),
        ::py::arg("confirmations"), "writes a surfel model as binary PLY, atomically");
     m.def("read_surfel_ply", [](const std::string &path) {
         host::SurfelModelData model;
-        check(host::read_surfel_ply(path, model));
+        raise(host::read_surfel_ply(path, model));
         ::py::dict out;
         out["positions"] = rows_out(model.positions, 3);
         out["normals"] = rows_out(model.normals, 3);

@@ -24,7 +24,7 @@ std::map<std::string, int> stats_out(const amb_surfel_merge_stats &s) {
 class PySurfelModel {
 public:
     explicit PySurfelModel(const amb_surfel_model_config &config)
-        : model_(config, amb_surfel_model_check_config, amb_surfel_model_bytes_required, amb_surfel_model_init) {}
+        : model_(config, amb_surfel_model_check_config, amb_surfel_model_bytes_required, amb_surfel_model_init, "surfel model") {}
 
     std::map<std::string, int> start(const PyDepthCloud &cloud, const DoubleArray &T_cam_model) {
         return run(amb_surfel_model_start, cloud, T_cam_model);
@@ -39,17 +39,17 @@ public:
              const ::py::object &confirmations) {
         const ::py::ssize_t n = positions.ndim() == 2 ? positions.shape(0) : -1;
         if (n < 0 || positions.shape(1) != 3 || normals.ndim() != 2 || normals.shape(0) != n || normals.shape(1) != 3)
-            throw ::py::value_error("positions and normals must be (n, 3) arrays of the same n");
-        if (radii.ndim() != 1 || radii.shape(0) != n) throw ::py::value_error("radii must have n elements");
+            amb::py::invalid_argument("positions and normals must be (n, 3) arrays of the same n");
+        if (radii.ndim() != 1 || radii.shape(0) != n) amb::py::invalid_argument("radii must have n elements");
         ::py::array_t<uint8_t, ::py::array::c_style | ::py::array::forcecast> c;
         ::py::array_t<int32_t, ::py::array::c_style | ::py::array::forcecast> k;
         if (!colours.is_none()) {
             c = colours.cast<decltype(c)>();
-            if (c.ndim() != 2 || c.shape(0) != n || c.shape(1) != 3) throw ::py::value_error("colours must be (n, 3) uint8");
+            if (c.ndim() != 2 || c.shape(0) != n || c.shape(1) != 3) amb::py::invalid_argument("colours must be (n, 3) uint8");
         }
         if (!confirmations.is_none()) {
             k = confirmations.cast<decltype(k)>();
-            if (k.ndim() != 1 || k.shape(0) != n) throw ::py::value_error("confirmations must have n elements");
+            if (k.ndim() != 1 || k.shape(0) != n) amb::py::invalid_argument("confirmations must have n elements");
         }
         check(amb_surfel_model_set(model_.handle, static_cast<int32_t>(n), positions.data(), normals.data(), radii.data(),
                                    colours.is_none() ? nullptr : c.data(), confirmations.is_none() ? nullptr : k.data()),
@@ -57,7 +57,7 @@ public:
     }
 
     const amb_surfel_model *handle() const { return model_.handle; }
-    std::size_t memory_bytes() const { return model_.memory.size(); }
+    std::size_t memory_bytes() const { return model_.bytes(); }
 
 private:
     using Step = int (*)(amb_surfel_model *, const amb_cloud *, const double *, amb_surfel_merge_stats *);

@@ -2,7 +2,7 @@
 #include <cstring>
 #include <string>
 
-#include "can/candump_log.hpp"
+#include "devices/can/candump_log.hpp"
 #include "fuzz_input.hpp"
 
 namespace {

@@ -2,7 +2,7 @@
 // any frame, the length byte included.
 #include <cstring>
 
-#include "canopen/301/frame_decoder.hpp"
+#include "devices/canopen/301/frame_decoder.hpp"
 #include "fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {

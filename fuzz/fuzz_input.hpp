@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "can/can_frame.hpp"
+#include "devices/can/can_frame.hpp"
 
 namespace amb::fuzz {
 

@@ -2,7 +2,7 @@
 // a classical CAN frame (at most 8 data bytes, an identifier within its width).
 #include <vector>
 
-#include "can/pcapng_reader.hpp"
+#include "devices/can/pcapng_reader.hpp"
 #include "fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {

@@ -1,6 +1,6 @@
 // Fuzz target: a robot description (TOML) and, when it reads, its behaviours' tables with overrides: the
 // input is the description, a NUL byte, then the override text (as `--set` and the evals give it).
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "chain/behaviour_settings.hpp"
 #include "fuzz_input.hpp"
 

@@ -4,10 +4,10 @@
 // overflowed) once its responses stop.
 #include <cstring>
 
-#include "can/can_bus.hpp"
-#include "canopen/301/object_dictionary.hpp"
-#include "canopen/301/sdo_client.hpp"
-#include "canopen/301/sdo_server.hpp"
+#include "devices/can/can_bus.hpp"
+#include "devices/canopen/301/object_dictionary.hpp"
+#include "devices/canopen/301/sdo_client.hpp"
+#include "devices/canopen/301/sdo_server.hpp"
 #include "fuzz_input.hpp"
 
 namespace {

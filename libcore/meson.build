@@ -6,6 +6,7 @@ libcore_args = ['-DEIGEN_RUNTIME_NO_MALLOC']
 
 libcore_sources = files(
   'src/core/error_text.cpp',
+  'src/core/image_checks.cpp',
   'src/core/status.cpp',
   'src/core/version.cpp',
   'src/cloud/c_api.cpp',

@@ -28,7 +28,7 @@ struct Command {
 
 int run_config(int argc, char **argv);
 int run_can(int argc, char **argv);
-int run_record(int argc, char **argv);  // firmware_host/openni2/record_command.cpp
+int run_record(int argc, char **argv);  // firmware_host/devices/openni2/record_command.cpp
 int run_model(int argc, char **argv);   // firmware_host/models/model_command.cpp
 int run_run(int argc, char **argv);     // run_command.cpp
 

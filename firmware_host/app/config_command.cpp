@@ -5,8 +5,8 @@
 #include <cstring>
 #include <algorithm>
 
-#include "amb/host/joint_units.hpp"
-#include "amb/host/robot_config.hpp"
+#include "config/joint_units.hpp"
+#include "config/robot_config.hpp"
 #include "behaviour_settings.hpp"
 #include "commands.hpp"
 #include "layer_configs.hpp"

@@ -16,13 +16,13 @@
 #include <string>
 #include <vector>
 
-#include "amb/host/robot_config.hpp"
-#include "can/bus_clock.hpp"
-#include "can/can_bus.hpp"
-#include "can/lockstep_clock.hpp"
+#include "config/robot_config.hpp"
+#include "devices/can/bus_clock.hpp"
+#include "devices/can/can_bus.hpp"
+#include "devices/can/lockstep_clock.hpp"
 #include "chain.hpp"
 #include "commands.hpp"
-#include "epos/epos_robot.hpp"
+#include "devices/epos/epos_robot.hpp"
 #include "openni2_camera.hpp"
 #include "inherited_socket.hpp"
 #include "served_camera.hpp"

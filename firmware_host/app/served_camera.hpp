@@ -12,9 +12,9 @@
 #pragma once
 
 #include "amb/host/camera.hpp"
-#include "can/bus_clock.hpp"
-#include "can/lockstep_clock.hpp"
-#include "epos/epos_robot.hpp"
+#include "devices/can/bus_clock.hpp"
+#include "devices/can/lockstep_clock.hpp"
+#include "devices/epos/epos_robot.hpp"
 
 namespace amb::host::app {
 

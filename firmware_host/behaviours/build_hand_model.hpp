@@ -32,7 +32,7 @@
 
 #include "amb/host/camera.hpp"
 #include "amb/host/robot.hpp"
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "hand_pose_source.hpp"
 #include "hand_tracker.hpp"
 

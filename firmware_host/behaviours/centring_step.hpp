@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 
 namespace amb::host {
 

@@ -26,7 +26,7 @@
 
 #include "amb/amb.h"
 #include "amb/host/robot.hpp"
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "hand_pose_source.hpp"
 #include "amb/host/libcore_component.hpp"
 #include "models/kinematic_model.hpp"

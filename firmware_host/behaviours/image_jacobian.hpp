@@ -14,7 +14,7 @@
 #include "amb/amb.h"
 #include "amb/host/camera.hpp"
 #include "amb/host/robot.hpp"
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "amb/host/libcore_component.hpp"
 #include "locate_hand_with_wave.hpp"
 

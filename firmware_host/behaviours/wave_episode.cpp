@@ -8,7 +8,6 @@
 namespace amb::host {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxDelays = 64;
 
 Status invalid(const std::string &why) { return Status::error(Status::Code::invalid_argument, "wave episode: " + why); }
@@ -96,7 +95,7 @@ Status WaveEpisode::run(Robot &robot, Camera &camera, const WaveMotion &motion, 
         // The wrist's target for the next frame, Eq. 4.1 while the wave plays, the centre outside it.
         const double t = previous_time + period - wave_start;
         const bool playing = t >= 0.0 && previous_time + period <= wave_end;
-        targets[motion.joint] = centre + (playing ? motion.amplitude_rad * std::sin(2.0 * kPi * motion.frequency_hz * t) : 0.0);
+        targets[motion.joint] = centre + (playing ? motion.amplitude_rad * std::sin(2.0 * M_PI * motion.frequency_hz * t) : 0.0);
         if (Status s = command(robot, targets); !s) return s;
         if (Status s = grab_grey(camera, frame); !s) return s;
         if (frame.time_s > previous_time) period = frame.time_s - previous_time;

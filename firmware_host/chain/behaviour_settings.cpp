@@ -10,7 +10,7 @@
 
 #include <toml++/toml.h>
 
-#include "src/config/toml_value_kind.hpp"
+#include "config/toml_value_kind.hpp"
 
 namespace amb::host {
 namespace {

@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "amb/host/status.hpp"
 
 namespace amb::host {

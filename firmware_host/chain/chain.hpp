@@ -33,7 +33,7 @@
 
 #include "amb/host/camera.hpp"
 #include "amb/host/robot.hpp"
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "behaviour_settings.hpp"
 #include "hand_tracker.hpp"
 #include "locate_hand_with_wave.hpp"

@@ -1,7 +1,7 @@
 // kinematic_model.cpp: checking a kinematic model and giving it to libcore.
 #include "kinematic_model.hpp"
 
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 
 #include <set>
 

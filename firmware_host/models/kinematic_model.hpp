@@ -15,7 +15,7 @@
 
 #include "amb/amb.h"
 #include "amb/host/libcore_component.hpp"
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "amb/host/status.hpp"
 
 namespace amb::host {

@@ -1,5 +1,5 @@
 # The models' files: the kinematic model (Sec. 4.2.4.3) as JSON, DH table and URDF, point clouds and the
-# hand's surfel model (Sec. 4.2.3.2) as PLY; and amb-host's `model` command.
+# hand's surfel model (Sec. 4.2.3.2) as PLY.
 nlohmann_json_dep = dependency('nlohmann_json')
 
 host_models_lib = static_library('ambhost_models',
@@ -13,6 +13,3 @@ host_models_lib = static_library('ambhost_models',
 
 host_models_dep = declare_dependency(link_with: host_models_lib,
   include_directories: include_directories('.'), dependencies: [firmware_host_dep])
-
-host_app_sources += files('model_command.cpp')
-host_app_deps += host_models_dep

@@ -137,41 +137,35 @@ constexpr double kMaxListEntries = 1e6;
 // of its non-list properties in order (lists are read and dropped).
 template <class Row>
 Status read_rows(std::istream &in, const std::string &path, const Header &header, Row row) {
-    const bool swap = header.format == Format::binary_big_endian;
+    const bool swap = header.format == Format::binary_big_endian, ascii = header.format == Format::ascii;
     std::vector<double> values;
+    // A value comes from the row's line (ASCII) or straight from the stream in its type (binary).
+    std::istringstream words;
+    auto next = [&](const std::string &type, double &v) {
+        return ascii ? static_cast<bool>(words >> v) : read_binary(in, type, swap, v);
+    };
     for (const Element &element : header.elements) {
         for (std::size_t r = 0; r < element.count; ++r) {
             values.clear();
-            if (header.format == Format::ascii) {
+            auto where = [&] { return element.name + " " + std::to_string(r); };
+            if (ascii) {
                 std::string line;
-                if (!std::getline(in, line)) return invalid(path, element.name + " " + std::to_string(r) + ": the file ends early");
-                std::istringstream words(line);
-                for (const Property &p : element.properties) {
-                    double v;
-                    if (!(words >> v)) return invalid(path, element.name + " " + std::to_string(r) + ": too few values");
-                    if (p.list_count_type.empty()) {
-                        values.push_back(v);
-                        continue;
-                    }
-                    if (!(v >= 0 && v <= kMaxListEntries)) return invalid(path, element.name + " " + std::to_string(r) + ": bad list length");
-                    const long entries = static_cast<long>(v);
-                    for (long k = 0; k < entries; ++k)
-                        if (!(words >> v)) return invalid(path, element.name + " " + std::to_string(r) + ": short list");
+                if (!std::getline(in, line)) return invalid(path, where() + ": the file ends early");
+                words.clear();
+                words.str(line);
+            }
+            for (const Property &p : element.properties) {
+                double v;
+                if (!next(p.list_count_type.empty() ? p.type : p.list_count_type, v))
+                    return invalid(path, where() + (ascii ? ": too few values" : ": the file ends early"));
+                if (p.list_count_type.empty()) {
+                    values.push_back(v);
+                    continue;
                 }
-            } else {
-                for (const Property &p : element.properties) {
-                    double v;
-                    const bool ok = read_binary(in, p.list_count_type.empty() ? p.type : p.list_count_type, swap, v);
-                    if (!ok) return invalid(path, element.name + " " + std::to_string(r) + ": the file ends early");
-                    if (p.list_count_type.empty()) {
-                        values.push_back(v);
-                        continue;
-                    }
-                    if (!(v >= 0 && v <= kMaxListEntries)) return invalid(path, element.name + " " + std::to_string(r) + ": bad list length");
-                    const long entries = static_cast<long>(v);
-                    for (long k = 0; k < entries; ++k)
-                        if (!read_binary(in, p.type, swap, v)) return invalid(path, "the file ends inside a list");
-                }
+                if (!(v >= 0 && v <= kMaxListEntries)) return invalid(path, where() + ": bad list length");
+                const long entries = static_cast<long>(v);
+                for (long k = 0; k < entries; ++k)
+                    if (!next(p.type, v)) return invalid(path, ascii ? where() + ": short list" : "the file ends inside a list");
             }
             row(element, values);
         }

@@ -4,7 +4,7 @@ import shutil
 
 import pytest
 
-from amb_harness.paths import BUILD, ROBOTS, ROOT, SHARED_DATA
+from amb_harness.support.paths import BUILD, ROBOTS, ROOT, SHARED_DATA
 
 
 @pytest.fixture(scope="session")

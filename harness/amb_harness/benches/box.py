@@ -15,32 +15,24 @@ the planar search box) a reference optimum is the best either finds with 3000 ev
 count the evaluations to come within 1e-3 of it.
 """
 import importlib
-import json
 import math
 import os
-import subprocess
 import sys
-import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
 
-from amb_harness.peers import install_peer
-from amb_harness.paths import BUILD
+from amb_harness.runs.box_trial import PLANAR
+from amb_harness.runs.box_workload import FULL_STEP, PLANAR_STEP, allocations, record_bend
+from amb_harness.support.core import amb_core
+from amb_harness.support.peers import install_peer
 
 DESCRIPTION = "box tracker ms/frame on one core (640x480, edges included) and DIRECT-L against NLopt's"
 NLOPT_REQUIREMENT = "nlopt==2.11.0"
 REPETITIONS = 5
-ALLOCATION_COUNTER = BUILD / "tests" / "cpp" / "firmware_host" / "box" / "box_frame_allocations"
 TRACKING_FRAMES = (6, 12, 18, 24, 30)     # of the recording, for the tracking objective
 REFERENCE_EVALUATIONS = 3000
 TRACKING_TOLERANCE = 1e-3
-# The steps timed: the planar one a hinge test runs per frame, and the full 7-dimensional one.
-PLANAR_STEP = dict(mode="planar", planar_hinge=0, max_translation_m=0.004, max_rotation_rad=0.03,
-                   max_hinge_change_rad=0.12, max_evaluations=300)
-FULL_STEP = dict(mode="full", max_translation_m=0.004, max_rotation_rad=0.02, max_hinge_change_rad=0.12,
-                 max_evaluations=800)
 
 
 def import_nlopt():
@@ -88,7 +80,7 @@ def standard_functions():
             ("hartman6", hartman(a6, p6), [0] * 6, [1] * 6, -3.32236801141551)]
 
 
-def run_ours(amb_core, f, lower, upper, budget, stop):
+def run_ours(f, lower, upper, budget, stop):
     result = amb_core.DirectL(len(lower), budget).minimise(f, np.array(lower, float), np.array(upper, float), budget,
                                                            stop_value=stop)
     return result["evaluations"], result["value"]
@@ -110,19 +102,6 @@ def run_nlopt(nlopt, f, lower, upper, budget, stop):
         opt.set_stopval(stop)
     opt.optimize([0.5 * (a + b) for a, b in zip(lower, upper)])
     return count[0], opt.last_optimum_value()
-
-
-def record_bend(amb_core):
-    """A bend of Box B's top arm: the colour frames, the model as the test tracked it, and its first state."""
-    from amb_harness.box_sim import BoxWorld, TestMotion, box_b
-    from amb_harness.box_sim.hinge_trial import BoxSession
-    frames = []
-    design = box_b()
-    with BoxWorld(design, seed=7) as world:
-        session = BoxSession(world, amb_core, seed=8)
-        result = session.trial(session.hinge_of_line(design.lines[0]), TestMotion(), [1e6],
-                               on_frame=lambda t, rgb: frames.append(rgb.copy()))
-    return frames, session, result
 
 
 def time_frames(session, frames, start, options):
@@ -151,43 +130,8 @@ def time_frames(session, frames, start, options):
             float(np.mean(evaluations)))
 
 
-def allocations(session, frames, start, planar, full, prefix=()):
-    """(prepare, planar track, full track) allocations per frame counted in C++, or Nones without the
-    program; planar and full: the steps' options; prefix: a command the program runs under (amb bench
-    footprint's callgrind)."""
-    if not ALLOCATION_COUNTER.exists():
-        print(f"amb bench box: {ALLOCATION_COUNTER} is not built (GoogleTest or OpenCV missing?)", file=sys.stderr)
-        return None, None, None
-    points, (first, second) = session.model.edge_points, session.model.hinges[0]
-    with tempfile.TemporaryDirectory() as scratch:
-        raw = Path(scratch) / "frames.rgb"
-        raw.write_bytes(b"".join(np.ascontiguousarray(f).tobytes() for f in frames))
-        fx, fy, cx, cy, width, height = session.camera
-        lines = [f"{width} {height} {fx} {fy} {cx} {cy}", str(len(points))]
-        lines += [f"{x:.17g} {y:.17g}" for x, y in points]
-        lines += [f"{first} {second}", " ".join(f"{v:.17g}" for v in np.asarray(start["T_cam_box"]).flatten()),
-                  f"{float(start['hinge_angles'][0]):.17g}", str(raw), str(len(frames))]
-        lines += [" ".join(str(v) for v in track_options_record(step)) for step in (planar, full)]
-        scene = Path(scratch) / "scene.txt"
-        scene.write_text("\n".join(lines) + "\n")
-        run = subprocess.run([*prefix, str(ALLOCATION_COUNTER), str(scene)], capture_output=True, text=True)
-        if run.returncode != 0:
-            raise SystemExit(f"amb bench box: {ALLOCATION_COUNTER.name} failed: {run.stderr.strip()}")
-        counted = json.loads(run.stdout)
-    return tuple(counted[key] / counted["frames"] for key in ("prepare_allocations", "track_allocations",
-                                                              "full_track_allocations"))
-
-
-def track_options_record(options):
-    """A step's options as amb_box_track_options' fields, in order."""
-    modes = {"full": 0, "planar": 1}
-    return (modes[options["mode"]], options.get("planar_hinge", -1), options["max_translation_m"],
-            options["max_rotation_rad"], options["max_hinge_change_rad"], options["max_evaluations"])
-
-
-def tracking_objective_comparison(amb_core, nlopt, session, frames, tracked):
+def tracking_objective_comparison(nlopt, session, frames, tracked):
     """Evaluations of ours and NLopt's DIRECT-L to come within TRACKING_TOLERANCE of the step's optimum."""
-    from amb_harness.box_sim.hinge_trial import PLANAR
     options = dict(mode="planar", planar_hinge=0, max_translation_m=PLANAR["max_translation_m"],
                    max_rotation_rad=PLANAR["max_rotation_rad"], max_hinge_change_rad=PLANAR["max_hinge_change_rad"],
                    max_evaluations=PLANAR["max_evaluations"])
@@ -203,9 +147,9 @@ def tracking_objective_comparison(amb_core, nlopt, session, frames, tracked):
             return -session.tracker.motion_fitness(session.model, prepared, T, np.array([angle]), np.asarray(x, float),
                                                    options)["box"]
 
-        reference = min(run_ours(amb_core, objective, lower, upper, REFERENCE_EVALUATIONS, -math.inf)[1],
+        reference = min(run_ours(objective, lower, upper, REFERENCE_EVALUATIONS, -math.inf)[1],
                         run_nlopt(nlopt, objective, lower, upper, REFERENCE_EVALUATIONS, -math.inf)[1])
-        ours, ours_value = run_ours(amb_core, objective, lower, upper, REFERENCE_EVALUATIONS, reference + TRACKING_TOLERANCE)
+        ours, ours_value = run_ours(objective, lower, upper, REFERENCE_EVALUATIONS, reference + TRACKING_TOLERANCE)
         theirs, theirs_value = run_nlopt(nlopt, objective, lower, upper, REFERENCE_EVALUATIONS, reference + TRACKING_TOLERANCE)
         ours_total += ours
         theirs_total += theirs
@@ -214,10 +158,9 @@ def tracking_objective_comparison(amb_core, nlopt, session, frames, tracked):
 
 
 def measure(options):
-    import amb_core
     nlopt = import_nlopt()
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})   # one core
-    frames, session, result = record_bend(amb_core)
+    frames, session, result = record_bend()
     start = result.start_state
     planar, full = PLANAR_STEP, FULL_STEP
     prepare_ms, track_ms, cpu_ms, evaluations = time_frames(session, frames, start, planar)
@@ -227,13 +170,13 @@ def measure(options):
     functions, ratios, same = {}, [], True
     for name, f, lower, upper, minimum in standard_functions():
         stop = minimum + 1e-4 * abs(minimum)
-        ours, ours_value = run_ours(amb_core, f, lower, upper, 20000, stop)
+        ours, ours_value = run_ours(f, lower, upper, 20000, stop)
         theirs, theirs_value = run_nlopt(nlopt, f, lower, upper, 20000, stop)
         same = same and ours_value <= stop and theirs_value <= stop
         functions[name] = {"evaluations": ours, "nlopt_evaluations": theirs, "value": ours_value, "nlopt_value": theirs_value}
         ratios.append(ours / theirs)
     tracked = [(T, a) for T, a in result.tracked]
-    ours_tracking, theirs_tracking, worst_difference = tracking_objective_comparison(amb_core, nlopt, session, frames, tracked)
+    ours_tracking, theirs_tracking, worst_difference = tracking_objective_comparison(nlopt, session, frames, tracked)
     metrics = {
         "ms_per_frame": prepare_ms + track_ms,
         "prepare_ms_per_frame": prepare_ms,

@@ -12,7 +12,8 @@ import statistics
 import subprocess
 import time
 
-from amb_harness.paths import BUILD
+from amb_harness.runs.canopen_peer import SocketPairBus, epos_object_dictionary
+from amb_harness.support.paths import BUILD
 
 DESCRIPTION = "CANopen master cycle, 9 EPOS nodes at 100 Hz: CPU time, bus load, allocations vs python-canopen"
 
@@ -24,10 +25,8 @@ def ours(runs, cycles):
 
 def python_canopen_cycle_us(runs, cycles, nodes=9):
     """CPU time of one python-canopen master cycle: SYNC, RPDO1 to each node, the nodes' TPDO1 decoded."""
-    import canopen  # the peer, pinned in setup/requirements.txt (the interop tests need it too)
-
     import can
-    from amb_harness.evals.canopen import SocketPairBus, epos_object_dictionary
+    import canopen  # the peer, pinned in setup/requirements.txt (the interop tests need it too)
     master_end, node_end = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
     bus = SocketPairBus(master_end)
     network = canopen.Network(bus)

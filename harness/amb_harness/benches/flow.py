@@ -19,28 +19,25 @@ Allocations per frame are counted by a C++ program that replaces malloc (tests/s
 over the same frames, for the integer and the sub-pixel block flow.
 """
 import importlib
-import json
 import subprocess
 import sys
-import tempfile
 import time
-from pathlib import Path
 
 import numpy as np
 
-from amb_harness.opencv_samples import SampleUnavailable, sample_paths
-from amb_harness.paths import BUILD
+from amb_harness.runs.flow_workload import (
+    HEIGHT, PUSHES_PER_REPETITION, RADIUS, WIDTH, allocations_per_frame, bench_frames
+)
+from amb_harness.support.core import amb_core
 
 DESCRIPTION = "block-matching flow ms/frame per kernel (640x480, R = 8) against OpenCV DIS ULTRAFAST"
 
 OPENCV_REQUIREMENT = "opencv-python-headless==4.14.0.94"
-WIDTH, HEIGHT, RADIUS = 640, 480, 8
+
 KERNELS = ("scalar", "sse2", "avx2", "neon")
 REPETITIONS = 7
-PUSHES_PER_REPETITION = 20
 ACCURACY_MOTION = {"turn_deg": 1.0, "shift_px": (2.4, -1.3)}
 BLOCK = 8
-ALLOCATION_COUNTER = BUILD / "tests" / "cpp" / "libcore" / "flow" / "libcore_flow_allocations"
 
 
 def ensure_opencv():
@@ -53,20 +50,6 @@ def ensure_opencv():
                        stdout=sys.stderr)
         importlib.invalidate_caches()
         return importlib.import_module("cv2")
-
-
-def bench_frames(amb_core):
-    """Two grey 640x480 frames and where they came from."""
-    from PIL import Image
-    try:
-        paths = sample_paths("rubberwhale1.png", "rubberwhale2.png")
-    except SampleUnavailable as why:
-        print(f"amb bench flow: {why}; using seeded noise frames", file=sys.stderr)
-        first = np.random.default_rng(0).integers(0, 256, (HEIGHT, WIDTH), dtype=np.uint8)
-        return [first, np.roll(first, (-2, 3), axis=(0, 1))], "seeded noise shifted by (3, -2) px"
-    frames = [amb_core.grey_from_rgb(np.asarray(Image.open(p).convert("RGB").resize((WIDTH, HEIGHT), Image.BILINEAR)))
-              for p in paths]
-    return frames, "opencv-doc rubberwhale1/2 resized to 640x480"
 
 
 def time_block_flow(flow, frames):
@@ -83,22 +66,7 @@ def time_dis(dis, frames):
     return (time.perf_counter() - start) / PUSHES_PER_REPETITION * 1e3
 
 
-def allocations_per_frame(frames, kernel, subpixel, prefix=()):
-    """Allocations per push counted in C++, or None when the counting program was not built; prefix: a
-    command the program runs under (amb bench footprint's callgrind)."""
-    if not ALLOCATION_COUNTER.exists():
-        print(f"amb bench flow: {ALLOCATION_COUNTER} is not built (GoogleTest missing?)", file=sys.stderr)
-        return None
-    with tempfile.TemporaryDirectory() as scratch:
-        raw = Path(scratch) / "frames.raw"
-        raw.write_bytes(b"".join(frames[i % 2].tobytes() for i in range(PUSHES_PER_REPETITION)))
-        out = subprocess.run([*prefix, str(ALLOCATION_COUNTER), str(raw), str(WIDTH), str(HEIGHT), str(RADIUS), kernel, subpixel],
-                             check=True, capture_output=True, text=True).stdout
-    counted = json.loads(out)
-    return counted["allocations"] / counted["frames"]
-
-
-def endpoint_errors(amb_core, cv2, first):
+def endpoint_errors(cv2, first):
     """The median endpoint error (px) of the integer and sub-pixel block flow and of DIS against the true
     flow of first warped by ACCURACY_MOTION."""
     motion = cv2.getRotationMatrix2D((WIDTH / 2, HEIGHT / 2), ACCURACY_MOTION["turn_deg"], 1.0)
@@ -124,10 +92,9 @@ def endpoint_errors(amb_core, cv2, first):
 
 
 def measure(options):
-    import amb_core
     cv2 = ensure_opencv()
     cv2.setNumThreads(1)
-    frames, source = bench_frames(amb_core)
+    frames, source = bench_frames()
     kernels = [k for k in KERNELS if amb_core.flow_kernel_available(k)]
     flows = {k: amb_core.BlockFlow(WIDTH, HEIGHT, RADIUS, kernel=k) for k in kernels}
     refined = amb_core.BlockFlow(WIDTH, HEIGHT, RADIUS, kernel="auto", subpixel="equiangular")
@@ -150,7 +117,7 @@ def measure(options):
         f"dis_ultrafast_over_{fastest}": median["dis"] / median[fastest],
         "allocations_per_frame": allocations_per_frame(frames, "auto", "none"),
         "allocations_per_frame_subpixel": allocations_per_frame(frames, "auto", "equiangular"),
-        "endpoint_error_px": endpoint_errors(amb_core, cv2, frames[0]),
+        "endpoint_error_px": endpoint_errors(cv2, frames[0]),
         "accuracy_motion": ACCURACY_MOTION,
         "work": {"block_flow": f"one displacement per {BLOCK}x{BLOCK} block, SAD full search within {RADIUS} px",
                  "dis_ultrafast": "dense: one flow vector per pixel"},

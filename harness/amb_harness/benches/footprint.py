@@ -29,13 +29,11 @@ from pathlib import Path
 
 import numpy as np
 
-from amb_harness.benches import box as box_bench
-from amb_harness.benches import flow as flow_bench
-from amb_harness.benches import icp as icp_bench
-from amb_harness.build import ensure_debian_packages
-from amb_harness.paths import BUILD, ROOT
-from amb_harness.robot_description import DEFAULT_ROBOT
+from amb_harness.runs import box_workload, flow_workload, icp_workload
 from amb_harness.runs.devices import HOST, devices_available, run_chain_on_devices
+from amb_harness.support.build import ensure_debian_packages
+from amb_harness.support.paths import BUILD, ROOT
+from amb_harness.support.robot_description import DEFAULT_ROBOT
 
 DESCRIPTION = "libcore's memory per component, code size per architecture, amb-host's peak RSS, instructions per frame"
 ARCHITECTURE_BUILDS = {"x86_64": BUILD, "aarch64": ROOT / "build-aarch64", "armhf": ROOT / "build-armhf"}
@@ -106,11 +104,11 @@ def instructions(run_program, functions):
     return counted
 
 
-def flow_instructions(amb_core):
-    frames, _ = flow_bench.bench_frames(amb_core)
-    counted = instructions(lambda prefix: flow_bench.allocations_per_frame(frames, "auto", "none", prefix),
+def flow_instructions():
+    frames, _ = flow_workload.bench_frames()
+    counted = instructions(lambda prefix: flow_workload.allocations_per_frame(frames, "auto", "none", prefix),
                            ["amb_block_flow_push"])
-    return {"block_flow_push": counted["amb_block_flow_push"] / (flow_bench.PUSHES_PER_REPETITION - 1)}
+    return {"block_flow_push": counted["amb_block_flow_push"] / (flow_workload.PUSHES_PER_REPETITION - 1)}
 
 
 def hand_tracker_instructions(robot_file, seed):
@@ -118,24 +116,24 @@ def hand_tracker_instructions(robot_file, seed):
     the frame before (the first from the pose the hand_model layer left): nothing from the truth."""
     with tempfile.TemporaryDirectory() as scratch:
         models = Path(scratch) / "models"
-        tracker, frames, _ = icp_bench.chain_model_and_arm_motion(robot_file, seed, models)
-        saved = icp_bench.cut_model(tracker, icp_bench.MODEL_SURFELS, seed)
-        ours, pose, guesses = icp_bench.Ours(tracker, saved), np.array(tracker.T_cam_model), []
+        tracker, frames, _ = icp_workload.chain_model_and_arm_motion(robot_file, seed, models)
+        saved = icp_workload.cut_model(tracker, icp_workload.MODEL_SURFELS, seed)
+        ours, pose, guesses = icp_workload.Ours(tracker, saved), np.array(tracker.T_cam_model), []
         for frame in frames:
             guesses.append(pose)
             pose = np.array(ours.track(frame, pose)[1])
-        counted = instructions(lambda prefix: icp_bench.allocations(robot_file, models, saved, frames, guesses, scratch,
+        counted = instructions(lambda prefix: icp_workload.allocations(robot_file, models, saved, frames, guesses, scratch,
                                                                     prefix), ["amb::host::HandTracker::track*", "amb_icp_align*"])
     return {"hand_tracker_track": counted["amb::host::HandTracker::track*"] / len(frames),
             "icp_align": counted["amb_icp_align*"] / len(frames), "hand_tracker_frames": len(frames)}
 
 
-def box_instructions(amb_core):
-    frames, session, result = box_bench.record_bend(amb_core)
-    planar = box_bench.PLANAR_STEP
+def box_instructions():
+    frames, session, result = box_workload.record_bend()
+    planar = box_workload.PLANAR_STEP
     # Both of the program's passes run the planar step, so it tracks every frame twice and prepares each
     # frame twice, once more for the first frame's colours.
-    counted = instructions(lambda prefix: box_bench.allocations(session, frames, result.start_state, planar, planar, prefix),
+    counted = instructions(lambda prefix: box_workload.allocations(session, frames, result.start_state, planar, planar, prefix),
                            ["amb_box_tracker_track", "amb::host::BoxFramePreparer::prepare*"])
     memory = {"box model": session.model.memory_bytes, "box tracker": session.tracker.memory_bytes}
     return ({"box_track_planar": counted["amb_box_tracker_track"] / (2 * len(frames)),
@@ -144,13 +142,12 @@ def box_instructions(amb_core):
 
 
 def measure(options):
-    import amb_core
     robot_file = str(options.robot or DEFAULT_ROBOT)
     ensure_debian_packages(ROOT / "setup" / "debian-packages-bench.txt")
     host = host_memory(robot_file)
-    per_frame = flow_instructions(amb_core)
+    per_frame = flow_instructions()
     per_frame.update(hand_tracker_instructions(robot_file, options.seed))
-    box_per_frame, box_memory = box_instructions(amb_core)
+    box_per_frame, box_memory = box_instructions()
     per_frame.update(box_per_frame)
     components = {c["component"]: c["bytes_required"] for layer in host["layers"] for c in layer["components"]}
     components.update(box_memory)

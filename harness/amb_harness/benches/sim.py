@@ -11,8 +11,8 @@ import time
 
 import mujoco
 
-from amb_harness.robot_description import load_robot_description
 from amb_harness.sim import SceneOptions, SimWorld
+from amb_harness.support.robot_description import load_robot_description
 
 DESCRIPTION = "frames per second of the simulated Kinect (render + noise) vs MuJoCo's render alone"
 RUNS = 7

@@ -4,7 +4,7 @@ import importlib
 import sys
 from pathlib import Path
 
-from amb_harness.paths import OUT
+from amb_harness.support.paths import OUT
 
 HELP = "run the main job on the simulated robot (every layer that exists) and print the measured figures"
 
@@ -14,8 +14,8 @@ def add_arguments(parser):
 
 
 def run(args):
-    from amb_harness.build import ensure_built
     from amb_harness.demo import LAYERS
+    from amb_harness.support.build import ensure_built
 
     ensure_built()
     out = Path(args.out)

@@ -1,4 +1,4 @@
-"""amb eval NAME [--json]: accuracy against ground truth (see amb_harness.measurement)."""
-from amb_harness import measurement
+"""amb eval NAME [--json]: accuracy against ground truth (see amb_harness.support.measurement)."""
+from amb_harness.support import measurement
 
 HELP, add_arguments, run = measurement.command("eval", "accuracy against ground truth (amb eval to list)")

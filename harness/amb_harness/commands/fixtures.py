@@ -11,9 +11,9 @@ def add_arguments(parser):
 
 
 def run(args):
-    from amb_harness.build import ensure_built
     from amb_harness.fixtures.generate import ensure_fixture, fixture_path
     from amb_harness.fixtures.scenario import ScenarioError, all_scenarios
+    from amb_harness.support.build import ensure_built
 
     ensure_built()
     try:

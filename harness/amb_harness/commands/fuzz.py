@@ -12,9 +12,10 @@ import subprocess
 import sys
 import time
 
-from amb_harness.argument_types import at_least_one
-from amb_harness.build import build_environment, ensure_debian_packages, run as run_build_step
-from amb_harness.paths import ROBOTS, ROOT, SHARED_DATA
+from amb_harness.support.argument_types import at_least_one
+from amb_harness.support.build import build_environment, ensure_debian_packages
+from amb_harness.support.build import run as run_build_step
+from amb_harness.support.paths import ROBOTS, ROOT, SHARED_DATA
 
 HELP = "run the parsers' libFuzzer targets (clang, ASan, UBSan) for a while each; report executions and coverage"
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from amb_harness.argument_types import at_least_one, positive_number
+from amb_harness.support.argument_types import at_least_one, positive_number
 
 HELP = "register two clouds (PLY, PCD or depth PNGs) with kd-tree ICP"
 
@@ -132,7 +132,7 @@ def read_cloud(amb_core, name, args):
 
 
 def run(args):
-    from amb_harness.build import ensure_built
+    from amb_harness.support.build import ensure_built
     ensure_built()
     import amb_core
     source, _ = read_cloud(amb_core, args.source, args)

@@ -8,9 +8,8 @@ import sys
 from pathlib import Path
 
 import amb_harness.figures
-
-from amb_harness.measurement import RESULTS, format_value
-from amb_harness.paths import OUT
+from amb_harness.support.measurement import format_value
+from amb_harness.support.paths import OUT, RESULTS
 
 HELP = "collect the latest results, redraw the thesis's figures and the demo images into out/report/index.md"
 
@@ -68,7 +67,7 @@ def selected_groups(option):
 
 def draw_figures(out, groups):
     """Draw each figure group into out/ and return the report lines linking its images."""
-    from amb_harness.build import ensure_built
+    from amb_harness.support.build import ensure_built
     ensure_built()
     lines = []
     for group in groups:

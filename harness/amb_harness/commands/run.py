@@ -2,7 +2,7 @@
 robot: the same C++ chain, the same models folder (every layer's files and run.jsonl)."""
 import sys
 
-from amb_harness.paths import OUT
+from amb_harness.support.paths import OUT
 
 HELP = "build the models on the simulated robot: the chain of layers, as amb-host run does on a robot"
 LAYERS = ("find_hand", "centre", "hand_model", "kinematics")
@@ -34,9 +34,9 @@ def overrides_toml(settings):
 
 
 def run(args):
-    from amb_harness.build import ensure_built
-    from amb_harness.robot_description import DEFAULT_ROBOT
     from amb_harness.runs.chain import run_chain, stderr_progress
+    from amb_harness.support.build import ensure_built
+    from amb_harness.support.robot_description import DEFAULT_ROBOT
 
     ensure_built()
     layers = args.layers.split(",") if args.layers else []

@@ -1,6 +1,6 @@
 """amb test: build everything, run the C++ unit tests (meson test) and the pytest suites, and list every test
 that was skipped with its reason. With CI=true a skip for anything the project installs fails the run
-(amb_harness.skips says which skips a CI run allows). --sanitize builds the C++ (libcore, firmware_host,
+(amb_harness.support.skips says which skips a CI run allows). --sanitize builds the C++ (libcore, firmware_host,
 amb-host and the unit tests, not the Python module) in build-sanitize/ with AddressSanitizer and
 UndefinedBehaviorSanitizer and runs the C++ unit tests there, any sanitizer report failing its test. --cross
 ARCH cross-compiles libcore and firmware_host without the optional features (cross/ARCH.ini) in build-ARCH/,
@@ -11,9 +11,10 @@ import sys
 import tempfile
 from pathlib import Path
 
-from amb_harness.build import build_environment, ensure_built, ensure_debian_packages, run as run_build_step
-from amb_harness.paths import BUILD, ROOT
-from amb_harness.skips import ci_failures, read_skips
+from amb_harness.support.build import build_environment, ensure_built, ensure_debian_packages
+from amb_harness.support.build import run as run_build_step
+from amb_harness.support.paths import BUILD, ROOT
+from amb_harness.support.skips import ci_failures, read_skips
 
 CROSS_ARCHITECTURES = ("aarch64", "armhf")
 HELP = "build everything, run the C++ unit tests (GoogleTest via meson test) and pytest, list what was skipped"

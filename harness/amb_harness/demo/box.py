@@ -3,7 +3,8 @@ recorded, one real hinge and one line that is none tested by bending, and Fig. 6
 import time
 
 from amb_harness.demo import Figure
-from amb_harness.figures.box import draw_showcase, record_showcase
+from amb_harness.drawing.box import draw_showcase
+from amb_harness.runs.box_showcase import record_showcase
 
 TITLE = "box"
 

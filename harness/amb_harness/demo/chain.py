@@ -9,13 +9,14 @@ import numpy as np
 from PIL import Image, ImageDraw
 
 from amb_harness.demo import Figure
-from amb_harness.figures.hand_finding import draw_centring_paths
-from amb_harness.figures.hand_model import draw_surfel_model
-from amb_harness.kinematics import figures
-from amb_harness.kinematics.model_file import load_model
+from amb_harness.drawing import kinematics as kinematics_drawing
+from amb_harness.drawing.hand_finding import draw_centring_paths
+from amb_harness.drawing.hand_model import draw_surfel_model
 from amb_harness.metrics.chain import score_chain
-from amb_harness.robot_description import DEFAULT_ROBOT, load_robot_description
 from amb_harness.runs.chain import run_chain, stderr_progress
+from amb_harness.support.core import amb_core
+from amb_harness.support.model_file import load_model
+from amb_harness.support.robot_description import DEFAULT_ROBOT, load_robot_description
 
 TITLE = "the chain"
 SEED = 70003            # a world with distractors (a sliding box, a pendulum) before the arm
@@ -33,7 +34,6 @@ def draw_found_hand(folder, figures_of_layer, path):
 
 
 def run(context):
-    import amb_core
     description = load_robot_description(DEFAULT_ROBOT)
     folder = context["out"] / "models"
     shutil.rmtree(folder, ignore_errors=True)
@@ -78,7 +78,7 @@ def run(context):
                  Figure("hand_model", "robot time", round(records["hand_model"]["robot_time_s"], 1), "s")]
     if "kinematics" in records and records["kinematics"]["status"] == "ok":
         artifacts.append(context["out"] / "kinematic_model.png")
-        figures.draw_model(reference["rgb"], load_model(folder / "model.json"), description.camera, artifacts[-1])
+        kinematics_drawing.draw_model(reference["rgb"], load_model(folder / "model.json"), description.camera, artifacts[-1])
         identified = records["kinematics"]["figures"]
         rows += [Figure("kinematics", "joints identified", identified["joints_identified"],
                         f"({identified['sweeps_redone']} sweeps redone)"),

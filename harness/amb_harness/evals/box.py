@@ -14,9 +14,11 @@ import time
 
 import numpy as np
 
-from amb_harness.box_sim import BoxWorld, TestMotion, designs
-from amb_harness.box_sim.hinge_trial import BoxSession
-from amb_harness.box_sim.wrong_hinges import WRONG_PLACEMENTS, hinge_errors, wrong_hinge
+from amb_harness.metrics.hinges import WRONG_PLACEMENTS, hinge_errors, wrong_hinge
+from amb_harness.runs.box_trial import BoxSession
+from amb_harness.sim.box import BendMotion, BoxWorld, designs
+from amb_harness.support.core import amb_core
+from amb_harness.support.rotations import line_angle_rad, rotation_angle_deg
 
 DESCRIPTION = "box models (Ch. 6): hinge classification, refinement, tracking and proposals in the box scene"
 RANDOM_BOXES = 20
@@ -28,11 +30,10 @@ WRONG_PER_BOX = {"A": 6, "B": 4}  # the ten wrong hinges (Sec. 6.5)
 
 
 def measure(options):
-    import amb_core
     started = time.perf_counter()
-    motion = TestMotion()
+    motion = BendMotion()
     boxes = designs(RANDOM_BOXES, options.seed)
-    baseline = _record_baseline(amb_core, boxes[0], motion, options.seed)
+    baseline = _record_baseline(boxes[0], motion, options.seed)
     tested, correct, misclassified = 0, 0, []
     proposals_found, real_hinges = 0, 0
     position_errors, rotation_errors, hinge_errors_deg = [], [], []
@@ -40,7 +41,7 @@ def measure(options):
     refinements = []
     for index, design in enumerate(boxes):
         with BoxWorld(design, seed=options.seed + 1000 + index) as world:
-            session = BoxSession(world, amb_core, seed=options.seed + 2000 + index)
+            session = BoxSession(world, seed=options.seed + 2000 + index)
             for line in design.lines:
                 hinge = session.hinge_of_line(line)
                 if line.real:
@@ -56,7 +57,7 @@ def measure(options):
                 if line.real and not result.lost:
                     _tracking_errors(result, position_errors, rotation_errors, hinge_errors_deg)
             if design.name in ("A", "B"):
-                _refine_wrong_hinges(amb_core, session, design, motion, baseline, refinements)
+                _refine_wrong_hinges(session, design, motion, baseline, refinements)
     metrics = {
         "hinge_classification_acc": correct / tested,
         "potential_hinges": tested,
@@ -84,7 +85,7 @@ def measure(options):
     return {"metrics": metrics, "peers": {}}
 
 
-def _refine_wrong_hinges(amb_core, session, design, motion, baseline, refinements):
+def _refine_wrong_hinges(session, design, motion, baseline, refinements):
     """WRONG_PER_BOX[design] wrong hinges near the design's real ones, each tested and refined."""
     wanted = len(refinements) + WRONG_PER_BOX[design.name]
     placements = iter(WRONG_PLACEMENTS * 3)
@@ -93,7 +94,7 @@ def _refine_wrong_hinges(amb_core, session, design, motion, baseline, refinement
         line = hinges.pop(0)
         offset, turn = next(placements)
         a, b = session.design_to_box([line.a, line.b])
-        wrong = _wrong(amb_core, session, a, b, offset, turn)
+        wrong = _wrong(session, a, b, offset, turn)
         if wrong is None or not session.is_valid_hinge(wrong):
             continue
         result = session.trial(wrong, motion, baseline, always_refine=True)
@@ -102,10 +103,10 @@ def _refine_wrong_hinges(amb_core, session, design, motion, baseline, refinement
                             "lowest_fit": result.lowest_fit, "scored": result.hinges_scored})
 
 
-def _record_baseline(amb_core, design, motion, seed):
+def _record_baseline(design, motion, seed):
     """Sec. 6.4.4.3: the effort of the test motion over a known hinge, recorded once (never aborted)."""
     with BoxWorld(design, seed=seed + 999) as world:
-        session = BoxSession(world, amb_core, seed=seed + 998)
+        session = BoxSession(world, seed=seed + 998)
         result = session.trial(session.hinge_of_line(design.lines[BASELINE_LINE]), motion, [1e6])
     return result.raw_effort_n
 
@@ -117,13 +118,13 @@ def _proposed(session, line):
         p, q = session.points[first], session.points[second]
         ends_match = min(np.linalg.norm(p - a) + np.linalg.norm(q - b), np.linalg.norm(p - b) + np.linalg.norm(q - a))
         direction = (q - p) / np.linalg.norm(q - p)
-        angle = math.acos(min(1.0, abs(float(np.dot(direction, true_direction)))))
+        angle = line_angle_rad(direction, true_direction)
         if ends_match <= 2 * PROPOSAL_MATCH_M and angle <= PROPOSAL_MATCH_RAD:
             return 1
     return 0
 
 
-def _wrong(amb_core, session, a, b, offset, turn):
+def _wrong(session, a, b, offset, turn):
     """A wrong hinge near the true one a-b, moved towards the smaller side (the flap that will be bent)."""
     first, second = sorted((session.edge_point_of(a), session.edge_point_of(b)))
     # The part cut off (first .. second, left of e_first -> e_second) is the flap when it is the smaller.
@@ -134,7 +135,6 @@ def _wrong(amb_core, session, a, b, offset, turn):
 def _tracking_errors(result, positions, rotations, hinges):
     for (T, angle), (T_true, angle_true) in zip(result.tracked, result.truth):
         positions.append(float(np.linalg.norm(T[:3, 3] - T_true[:3, 3])))
-        cosine = (np.trace(T[:3, :3].T @ T_true[:3, :3]) - 1.0) / 2.0
-        rotations.append(math.degrees(math.acos(max(-1.0, min(1.0, cosine)))))
+        rotations.append(rotation_angle_deg(T[:3, :3].T @ T_true[:3, :3]))
         if angle_true is not None:
             hinges.append(abs(math.degrees(angle - angle_true)))

@@ -18,7 +18,9 @@ import numpy as np
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
-from amb_harness.paths import SHARED_DATA
+from amb_harness.support.core import amb_core
+from amb_harness.support.paths import SHARED_DATA
+from amb_harness.support.rotations import rotation_angle_deg
 
 DESCRIPTION = "kd-tree ICP (FLANN + libcore steps) on the Stanford bunny scans against bun.conf, from 5 deg / 1 cm off"
 
@@ -52,7 +54,7 @@ def perturbation(rng):
     return T
 
 
-def register(amb_core, source, target, T_init, method):
+def register(source, target, T_init, method):
     T, iterations = T_init, 0
     for max_distance in DISTANCE_SCHEDULE_M:
         result = amb_core.register_clouds(source, target, T, method=method, max_distance_m=max_distance,
@@ -62,12 +64,11 @@ def register(amb_core, source, target, T_init, method):
 
 
 def errors(T, truth):
-    return (float(np.degrees(Rotation.from_matrix(truth[:3, :3].T @ T[:3, :3]).magnitude())),
+    return (rotation_angle_deg(truth[:3, :3].T @ T[:3, :3]),
             float(1000 * np.linalg.norm(T[:3, 3] - truth[:3, 3])))
 
 
 def measure(options):
-    import amb_core
     folder = SHARED_DATA / "stanford_bunny"
     if not (folder / "bun.conf").exists():
         raise SystemExit(f"amb eval bunny: the Stanford scans are not at {folder} (see ../shared/data/README.md)")
@@ -85,7 +86,7 @@ def measure(options):
         for method in worst:
             rot, trans, iterations, inliers = [], [], [], []
             for _ in range(PERTURBATIONS):
-                T, used, last = register(amb_core, source, target, perturbation(rng) @ truth, method)
+                T, used, last = register(source, target, perturbation(rng) @ truth, method)
                 r, t = errors(T, truth)
                 rot.append(r), trans.append(t), iterations.append(used), inliers.append(last["inlier_fraction"])
             worst[method] = [max(worst[method][0], max(rot)), max(worst[method][1], max(trans))]

@@ -4,17 +4,18 @@ success: the true hand centre (of the rendered hand mask's bounding box) ends wi
 centre within 3 iterations of Algorithm 1. The behaviour itself may take up to 10 iterations, so that the
 3-iteration budget of success is the eval's, not the behaviour's own cap. The simulated robot refuses (and counts) every command outside
 the exploratory joint limits (Sec. 5.1.1). AMB_CENTRE_SCENES sets the number of start poses (100); the scenes run in parallel
-(amb_harness.scene_pool). The thesis brought the hand within 20 px in 3 steps from 6 starts (Sec. 4.3.1).
+(amb_harness.support.executor). The thesis brought the hand within 20 px in 3 steps from 6 starts (Sec. 4.3.1).
 """
 import os
 
 import numpy as np
 
-from amb_harness.hand_scenes import hand_box, make_scene
-from amb_harness.robot_description import load_robot_description
-from amb_harness.scene_pool import run_scenes
 from amb_harness.sim import SimWorld
-from amb_harness.sim_robot import SimCamera, SimRobot
+from amb_harness.sim.hand_scenes import hand_box, make_scene
+from amb_harness.sim.robot import SimCamera, SimRobot
+from amb_harness.support.core import amb_core
+from amb_harness.support.executor import run_all
+from amb_harness.support.robot_description import load_robot_description
 
 DESCRIPTION = "CentreHand (Algorithm 1) from random visible start poses: success within 10 px in 3 iterations"
 SUCCESS_PX = 10.0
@@ -25,7 +26,6 @@ BEHAVIOUR_ITERATIONS = 10  # ... and the behaviour's own cap, which must not dec
 def centre_in(description, scene):
     """CentreHand in one scene: the behaviour's result, the true hand centre's distance from the image
     centre at the end (pixels; inf when the hand left the view), and the commands outside the limits."""
-    import amb_core
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
         robot, camera = SimRobot(world), SimCamera(world, depth=False)
         result = amb_core.centre_hand(robot, camera, str(description.path), f"[centre]\nmax_iterations = {BEHAVIOUR_ITERATIONS}")
@@ -47,7 +47,7 @@ def scene_outcome(job):
 def measure(options):
     scenes = int(os.environ.get("AMB_CENTRE_SCENES", "100"))
     jobs = [(options.robot, options.seed * 100003 + 50000 + i) for i in range(scenes)]
-    outcomes = run_scenes(scene_outcome, jobs, "eval centre")
+    outcomes = run_all(scene_outcome, jobs, "eval centre")
     errors = [o["error_px"] for o in outcomes]
     finite = [e for e in errors if np.isfinite(e)]
     metrics = {

@@ -2,7 +2,7 @@
 worlds, each layer fed only by the ones before it (firmware_host/chain through amb_core; runs/chain.py).
 
 AMB_CHAIN_WORLDS sets the number of worlds (20; 3 with --devices), half with the wave eval's distractors;
-they run in parallel (amb_harness.scene_pool). With --devices, amb-host runs the chain as its own process
+they run in parallel (amb_harness.support.executor). With --devices, amb-host runs the chain as its own process
 over the simulated robot served as devices (runs/devices.py: EPOS drives on a CAN socketpair, a live
 OpenNI2 camera, the lock-step clock), and commands_outside_limits counts the moves that reached a drive
 outside the exploratory limits. Each world's models folder is kept in build/results/chain/ROBOT/. Metrics
@@ -28,11 +28,12 @@ from pathlib import Path
 
 import numpy as np
 
-from amb_harness.measurement import RESULTS
 from amb_harness.metrics.chain import score_chain
 from amb_harness.runs.chain import run_chain
 from amb_harness.runs.devices import devices_available, run_chain_on_devices
-from amb_harness.scene_pool import run_scenes
+from amb_harness.support.executor import run_all
+from amb_harness.support.paths import RESULTS
+from amb_harness.support.robot_description import DEFAULT_ROBOT
 
 DESCRIPTION = "the chain wave -> centre -> hand model -> kinematics on seeded worlds: success, model errors"
 WORLDS = 20
@@ -63,13 +64,12 @@ def median(outcomes, key):
 
 
 def measure(options):
-    from amb_harness.robot_description import DEFAULT_ROBOT
     robot_file = str(options.robot or DEFAULT_ROBOT)
     if options.devices and devices_available():
         raise SystemExit(f"amb eval chain --devices: {devices_available()}")
     worlds = int(os.environ.get("AMB_CHAIN_WORLDS", str(DEVICE_WORLDS if options.devices else WORLDS)))
     jobs = [(robot_file, options.seed * 100003 + 70000 + i, i % 2 == 1, options.devices) for i in range(worlds)]
-    outcomes = run_scenes(world_outcome, jobs, "eval chain")
+    outcomes = run_all(world_outcome, jobs, "eval chain")
     finished = [o for o in outcomes if o["ok"]]
     failures = defaultdict(Counter)
     for o in outcomes:

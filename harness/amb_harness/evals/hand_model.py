@@ -7,7 +7,7 @@ the seen points of the true mesh, each one's distance to the nearest disc). Each
 hand_model layer alone from the same find_hand and centre files (--resume in a copy of the folder) in a
 world of the same seed, with some [behaviours.hand_model] keys overridden: the thesis's own method (every
 addition beyond it off), the removal of unconfirmed surfels, erosion radii 0-2 px, and the phi_model x
-d_max study of Fig. 4.7. The runs go in parallel (amb_harness.scene_pool).
+d_max study of Fig. 4.7. The runs go in parallel (amb_harness.support.executor).
 
 The model is written to build/results/hand_model.ply (binary PLY, readable by MeshLab and the rest).
 metrics: rms_mm (goal <= 2.0, the thesis 4 mm), surfels, build_s (robot time of the layer), coverage, the
@@ -18,12 +18,12 @@ the same for each variant.
 """
 import shutil
 
-from amb_harness.behaviours import THESIS_HAND_MODEL, behaviour_settings, hand_model_overrides
-from amb_harness.measurement import RESULTS
 from amb_harness.metrics.chain import score_hand_model
-from amb_harness.robot_description import DEFAULT_ROBOT, load_robot_description
 from amb_harness.runs.chain import run_chain
-from amb_harness.scene_pool import run_scenes
+from amb_harness.support.behaviour_settings import THESIS_HAND_MODEL, behaviour_settings, hand_model_overrides
+from amb_harness.support.executor import run_all
+from amb_harness.support.paths import RESULTS
+from amb_harness.support.robot_description import DEFAULT_ROBOT, load_robot_description
 
 DESCRIPTION = "hand surfel model: RMS distance from the true hand mesh (Sec. 4.3.3), the phi_model x d_max study"
 
@@ -75,7 +75,7 @@ def measure(options):
     base_text = behaviour_settings(description)["hand_model"]
     chosen = variants()
     distinct = {name: text for name, text in chosen.items() if behaviour_settings(description, text)["hand_model"] != base_text}
-    results = run_scenes(build, [(robot_file, options.seed, FOLDER / name, text) for name, text in distinct.items()],
+    results = run_all(build, [(robot_file, options.seed, FOLDER / name, text) for name, text in distinct.items()],
                          "eval hand_model")
     measured = dict(zip(distinct, results))
     variant = {name: measured.get(name, base) for name in chosen}

@@ -21,12 +21,12 @@ Fig. 4.14). Against the simulator's truth (metrics/chain.py):
 """
 import json
 
-from amb_harness.kinematics import figures
-from amb_harness.kinematics.model_file import load_model
-from amb_harness.measurement import RESULTS
+from amb_harness.drawing import kinematics as kinematics_drawing
 from amb_harness.metrics.chain import score_chain
-from amb_harness.robot_description import DEFAULT_ROBOT, load_robot_description
 from amb_harness.runs.chain import run_chain
+from amb_harness.support.model_file import load_model
+from amb_harness.support.paths import RESULTS
+from amb_harness.support.robot_description import DEFAULT_ROBOT, load_robot_description
 
 DESCRIPTION = "kinematic identification on the simulated robot: axis errors, IK grid prediction errors"
 SCORES = ("axis_dir_err_deg_max", "axis_dir_err_deg_mean", "axis_pos_err_mm_max", "axis_pos_err_mm_mean",
@@ -50,10 +50,10 @@ def measure(options):
     if not run.result["ok"]:
         raise SystemExit(f"amb eval kinematics: {run.result['failed_layer']} failed: {run.result['reason']}")
     model = load_model(out / "model.json")
-    figures.draw_model(reference["rgb"], model, description.camera, out / "model_axes.png")
+    kinematics_drawing.draw_model(reference["rgb"], model, description.camera, out / "model_axes.png")
     grid = run.scores["grid"]
     (out / "grid_errors.json").write_text(json.dumps(grid) + "\n")
-    figures.draw_histograms(grid["translation_m"], grid["rotation_rad"], out / "grid_errors.png")
+    kinematics_drawing.draw_histograms(grid["translation_m"], grid["rotation_rad"], out / "grid_errors.png")
     layer = run.records["kinematics"]
     metrics = {
         "joints_identified": layer["figures"]["joints_identified"],

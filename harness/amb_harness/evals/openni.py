@@ -16,107 +16,34 @@ the pixels, decoded here with Pillow):
 - intrinsics_error_px: the largest difference between the fixture's intrinsics and those OpenNI2Camera
   derives from the fields of view the driver reports;
 - wave_same_box: LocateHandWithWave, recorded on the simulated robot (a scene with distractors and
-  flicker) and replayed on its own frames through OpenNI2Camera (wave_replay.py), finds the same box, with
+  flicker) and replayed on its own frames through OpenNI2Camera (runs/wave_replay.py), finds the same box, with
   the same matching blocks and decisions, as on the simulated robot and as from the fixture read
   directly; wave_ncc_max_diff is the largest difference of the NCC maps (OpenNI2 counts whole microseconds).
 
 The helpers below run the probe and the recorder inside with_fixture_driver.sh (a private mount
-namespace, see firmware_host/openni2/README.md); the tests of tests/python/openni2 use them too.
+namespace, see firmware_host/devices/openni2/README.md); the tests of tests/python/openni2 use them too.
 """
 import json
-import subprocess
 import tempfile
-import zlib
-from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-from PIL import Image
-
-from amb_harness.paths import BUILD, ROOT, SCENARIOS
+from amb_harness.fixtures.generate import ensure_fixture
+from amb_harness.fixtures.scenario import load_scenario
+from amb_harness.runs.openni import (
+    crc_of, find_tools, fixture_frames, fixture_times, fixture_uri, matches_fixture, probe, record
+)
+from amb_harness.runs.wave_replay import (
+    compare_locations, location_json, record_wave_search, replay_wave_search, run_openni2_replay
+)
+from amb_harness.sim.hand_scenes import make_scene
+from amb_harness.support.paths import SCENARIOS
+from amb_harness.support.robot_description import load_robot_description
 
 DESCRIPTION = "Kinect through OpenNI2: fixture driver and .oni record/replay against the fixture"
-TIMEOUT_S = 600
 WAVE_SCENE_SEED = 2      # a scene with distractors (a sliding box, a pendulum) and flicker
 
 
-@dataclass(frozen=True)
-class OpenNI2Tools:
-    driver: Path
-    probe: Path
-    host: Path
-    runner: Path
-
-
-def find_tools(build=BUILD):
-    """The built driver, probe and amb-host, or None when the build has no OpenNI2 (or no tests)."""
-    tools = OpenNI2Tools(driver=build / "firmware_host/openni2/libamb_fixture.so.0",
-                         probe=build / "tests/cpp/firmware_host/openni2/openni2_probe",
-                         host=build / "firmware_host/app/amb-host",
-                         runner=ROOT / "firmware_host/openni2/with_fixture_driver.sh")
-    return tools if all(p.exists() for p in (tools.driver, tools.probe, tools.host)) else None
-
-
-def run_with_driver(tools, args):
-    return subprocess.run([str(tools.runner), str(tools.driver), *map(str, args)], capture_output=True, text=True,
-                          timeout=TIMEOUT_S)
-
-
-def fixture_uri(folder):
-    return f"amb-fixture:{Path(folder).resolve()}"
-
-
-def probe(tools, uri, speed=-1.0, dump=None, bare=False, frames=None):
-    """Reads uri through OpenNI2Camera (or OpenNI2 alone with bare) and returns the probe's JSON report."""
-    args = [tools.probe, uri, "--speed", speed]
-    if dump is not None:
-        args += ["--dump", dump]
-    if bare:
-        args.append("--bare")
-    if frames is not None:
-        args += ["--frames", frames]
-    result = run_with_driver(tools, args)
-    if result.returncode != 0:
-        raise RuntimeError(f"openni2_probe {uri} failed ({result.returncode}): {result.stderr.strip()}")
-    return json.loads(result.stdout)
-
-
-def record(tools, uri, out, *extra):
-    """amb-host record uri out; returns the finished process (its output says what happened)."""
-    return run_with_driver(tools, [tools.host, "record", uri, out, *extra])
-
-
-def fixture_frames(folder):
-    """(depth_mm, rgb) of every frame of a fixture folder, decoded with Pillow."""
-    paths = sorted(Path(folder, "frames").glob("*.depth.png"))
-    for depth_path in paths:
-        rgb_path = depth_path.with_name(depth_path.name.replace(".depth.png", ".rgb.png"))
-        yield np.asarray(Image.open(depth_path), dtype=np.uint16), np.asarray(Image.open(rgb_path).convert("RGB"))
-
-
-def fixture_times(folder):
-    rows = Path(folder, "frames.csv").read_text().split("\n")[1:]
-    return [float(row.split(",")[1]) for row in rows if row]
-
-
-def crc_of(depth_mm, rgb):
-    return zlib.crc32(np.ascontiguousarray(depth_mm, "<u2").tobytes()), zlib.crc32(np.ascontiguousarray(rgb).tobytes())
-
-
-def matches_fixture(report, truth_crcs, truth_times):
-    """Whether a probe report holds exactly the fixture's frames, in order, at its times (shifted to 0)."""
-    frames = report["frames"]
-    if len(frames) != len(truth_crcs) or report["dropped"] != 0:
-        return False
-    start = truth_times[0]
-    return all((f["depth_crc"], f["rgb_crc"]) == crc and abs(f["time_s"] - (t - start)) <= 1e-6
-               and f["index"] == i + 1
-               for i, (f, crc, t) in enumerate(zip(frames, truth_crcs, truth_times)))
-
-
 def measure(options):
-    from amb_harness.fixtures.generate import ensure_fixture
-    from amb_harness.fixtures.scenario import load_scenario
 
     tools = find_tools()
     if tools is None:
@@ -164,10 +91,6 @@ def measure(options):
 def wave_comparison(tools):
     """LocateHandWithWave recorded on the simulated robot, then replayed through the direct fixture path and
     through OpenNI2Camera: whether all three agree (wave_replay.compare_locations)."""
-    from amb_harness.hand_scenes import make_scene
-    from amb_harness.robot_description import load_robot_description
-    from amb_harness.wave_replay import (compare_locations, location_json, record_wave_search, replay_wave_search,
-                                         run_openni2_replay)
     description = load_robot_description()
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(scratch) / "wave_search"

@@ -20,9 +20,9 @@ import os
 import mujoco
 import numpy as np
 
-from amb_harness.epos_sim_robot import start_epos_robot
-from amb_harness.robot_description import exploratory_limits, load_robot_description
 from amb_harness.sim import SimWorld
+from amb_harness.sim.epos_robot import start_epos_robot
+from amb_harness.support.robot_description import exploratory_limits, load_robot_description
 
 DESCRIPTION = "ISO 9283 repeatability (Eq. 3.1-3.5) and accuracy of the simulated arm over the EPOS path (Sec. 3.3)"
 THESIS_BERT_ACCURACY_MM = 30.0        # Sec. 3.3.1: every position within 3 cm of the commanded one
@@ -117,7 +117,7 @@ def measure_arm(description, seed, repetitions):
             "accuracy_mm": float(1e3 * max(accuracy_errors)),
             "halted": robot.halted,
             "bus_syncs": robot.statistics()["syncs"],
-            "simulated_s": world.time,
+            "simulated_s": world.time_s,
         }
 
 

@@ -9,11 +9,11 @@
 """
 import numpy as np
 
-from amb_harness.robot_description import load_robot_description
 from amb_harness.sim import SceneOptions, SimWorld
 from amb_harness.sim.flat_wall import flat_wall_world, wall_depths_m
 from amb_harness.sim.kinect import axial_sigma_m
 from amb_harness.sim.rasterise import intersection_over_union, predicted_hand_mask
+from amb_harness.support.robot_description import load_robot_description
 
 DESCRIPTION = "simulated Kinect noise, hand-mask truth, determinism and joints against their models"
 NOISE_DISTANCES_M = (0.6, 1.0, 2.0)

@@ -23,11 +23,13 @@ import shutil
 
 import numpy as np
 
-from amb_harness.behaviours import THESIS_HAND_MODEL, behaviour_settings
-from amb_harness.measurement import RESULTS
-from amb_harness.robot_description import DEFAULT_ROBOT
+from amb_harness.metrics.tracking import precision_and_accuracy
 from amb_harness.runs.arm_motion import grab_frame
 from amb_harness.runs.chain import run_chain
+from amb_harness.support.behaviour_settings import THESIS_HAND_MODEL, behaviour_settings
+from amb_harness.support.core import amb_core
+from amb_harness.support.paths import RESULTS
+from amb_harness.support.robot_description import DEFAULT_ROBOT
 
 DESCRIPTION = "hand tracking precision (10 repeats on a 3D grid of poses) and accuracy (8-point distances), Sec. 4.3.2"
 
@@ -36,14 +38,6 @@ REPEATS = 10
 MOVE_SPEED_RAD_S = 0.15
 HAND_LAYERS = ("find_hand", "centre", "hand_model")
 FOLDER = RESULTS / "tracking"
-
-
-def rotation_vector(rotation):
-    angle = np.arccos(np.clip((np.trace(rotation) - 1) / 2, -1, 1))
-    if angle < 1e-12:
-        return np.zeros(3)
-    axis = np.array([rotation[2, 1] - rotation[1, 2], rotation[0, 2] - rotation[2, 0], rotation[1, 0] - rotation[0, 1]])
-    return angle * axis / (2 * np.sin(angle))
 
 
 def track_test_poses(world, tracker):
@@ -83,35 +77,7 @@ def track_test_poses(world, tracker):
     return poses, lost
 
 
-def precision_and_accuracy(poses):
-    position_std, rotation_std = [], []
-    for pose in poses:
-        if len(pose["points"]) < 2:
-            continue
-        position_std.append(pose["points"].std(axis=0, ddof=1))
-        mean = pose["rotations"][0]
-        vectors = np.array([rotation_vector(R @ mean.T) for R in pose["rotations"]])
-        rotation_std.append(vectors.std(axis=0, ddof=1))
-    position_axes = 1000 * np.mean(position_std, axis=0)
-    rotation_axes = np.degrees(np.mean(rotation_std, axis=0))
-    measured = [pose["points"].mean(axis=0) for pose in poses]
-    true = [pose["true_point"] for pose in poses]
-    errors = [abs(np.linalg.norm(measured[i] - measured[j]) - np.linalg.norm(true[i] - true[j]))
-              for i in range(len(poses)) for j in range(i + 1, len(poses))]
-    distances = [np.linalg.norm(true[i] - true[j]) for i in range(len(poses)) for j in range(i + 1, len(poses))]
-    return {
-        "precision_mm": float(position_axes.max()),
-        "precision_deg": float(rotation_axes.max()),
-        "accuracy_mm": float(1000 * np.mean(errors)),
-        "accuracy_std_mm": float(1000 * np.std(errors)),
-        "precision_mm_xyz": [float(v) for v in position_axes],
-        "precision_deg_xyz": [float(v) for v in rotation_axes],
-        "test_point_distances_mm": [float(1000 * min(distances)), float(1000 * max(distances))],
-    }
-
-
 def measure(options):
-    import amb_core
     robot_file = str(options.robot or DEFAULT_ROBOT)
     metrics = {}
     for label, overrides in (("", ""), ("thesis_method", THESIS_HAND_MODEL)):

@@ -3,17 +3,18 @@
 success: the hand is found and the detected box has IoU >= 0.5 with the true hand box (the rendered hand
 mask's bounding box at rest); false positive: a confident detection (found) whose box has IoU < 0.1 with
 it. Ambiguous and not-found answers are neither. AMB_WAVE_SCENES sets the number of scenes (200); the
-scenes run in parallel (amb_harness.scene_pool).
+scenes run in parallel (amb_harness.support.executor).
 """
 import os
 
 import numpy as np
 
-from amb_harness.hand_scenes import box_iou, hand_box, make_scene
-from amb_harness.robot_description import load_robot_description
-from amb_harness.scene_pool import run_scenes
 from amb_harness.sim import SimWorld
-from amb_harness.sim_robot import SimCamera, SimRobot
+from amb_harness.sim.hand_scenes import box_iou, hand_box, make_scene
+from amb_harness.sim.robot import SimCamera, SimRobot
+from amb_harness.support.core import amb_core
+from amb_harness.support.executor import run_all
+from amb_harness.support.robot_description import load_robot_description
 
 DESCRIPTION = "LocateHandWithWave on seeded scenes (half with distractors): success, false positives, IoU"
 SUCCESS_IOU = 0.5
@@ -23,7 +24,6 @@ FALSE_POSITIVE_IOU = 0.1
 def locate_in(description, scene):
     """LocateHandWithWave in one scene: the behaviour's result, the true hand box (x0, y0, x1, y1) at the
     end, and how many commands the world refused."""
-    import amb_core
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
         robot, camera = SimRobot(world), SimCamera(world, depth=False)
         result = amb_core.locate_hand_with_wave(robot, camera, str(description.path))
@@ -49,7 +49,7 @@ def succeeded(outcome):
 def measure(options):
     scenes = int(os.environ.get("AMB_WAVE_SCENES", "200"))
     jobs = [(options.robot, options.seed * 100003 + i, i % 2 == 1) for i in range(scenes)]
-    outcomes = run_scenes(scene_outcome, jobs, "eval wave")
+    outcomes = run_all(scene_outcome, jobs, "eval wave")
     found = [o for o in outcomes if o["outcome"] == "found"]
     with_distractors = [o for o in outcomes if o["distractors"]]
     metrics = {

@@ -3,17 +3,17 @@
 The chain runs every layer (runs/chain.py), as amb eval kinematics does: IdentifyKinematics sweeps every
 joint while the hand model's tracker follows the hand. The model it finds is drawn with its axes in camera
 space over the camera's image (Fig. 4.10), and the errors of its predictions over a 3x3x3 grid of targets
-reached by IK are histogrammed per axis (Fig. 4.14). The drawing is kinematics/figures.py's, which amb eval
+reached by IK are histogrammed per axis (Fig. 4.14). The drawing is drawing/kinematics.py's, which amb eval
 kinematics uses too.
 """
 import tempfile
 from pathlib import Path
 
-from amb_harness.kinematics import figures
-from amb_harness.kinematics.model_file import load_model
+from amb_harness.drawing import kinematics as kinematics_drawing
 from amb_harness.metrics.chain import score_kinematics
-from amb_harness.robot_description import DEFAULT_ROBOT, load_robot_description
 from amb_harness.runs.chain import run_chain
+from amb_harness.support.model_file import load_model
+from amb_harness.support.robot_description import DEFAULT_ROBOT, load_robot_description
 
 SEED = 0
 
@@ -34,7 +34,7 @@ def draw(out_dir):
             raise RuntimeError(f"figures kinematics: {run.result['failed_layer']} failed: {run.result['reason']}")
         model = load_model(run.folder / "model.json")
     written = [out_dir / "fig_4_10_kinematic_model.png", out_dir / "fig_4_14_prediction_errors.png"]
-    figures.draw_model(reference["rgb"], model, description.camera, written[0])
+    kinematics_drawing.draw_model(reference["rgb"], model, description.camera, written[0])
     grid = run.scores["grid"]
-    figures.draw_histograms(grid["translation_m"], grid["rotation_rad"], written[1])
+    kinematics_drawing.draw_histograms(grid["translation_m"], grid["rotation_rad"], written[1])
     return written

@@ -13,7 +13,7 @@ table of commands, written here, not python-canopen's.
 import re
 import subprocess
 
-from amb_harness.paths import BUILD
+from amb_harness.support.paths import BUILD
 
 SESSION_PROGRAM = BUILD / "tests" / "cpp" / "firmware_host" / "canopen_session_log"
 # CiA 301's NMT commands: command specifier -> the state the addressed nodes enter (a reset: initialisation,

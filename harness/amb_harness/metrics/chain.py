@@ -14,14 +14,16 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from amb_harness.kinematics.errors import axis_errors, grid_errors, joint_types
-from amb_harness.kinematics.grid_test import run_grid
-from amb_harness.kinematics.model_file import load_model
-from amb_harness.kinematics.true_axes import true_axes_in_camera
-from amb_harness.metrics.surfel_model import (MESH_SAMPLES, mesh_as_discs, model_against_mesh, model_to_mesh, sample_mesh,
-                                             seen_mask)
-from amb_harness.metrics.tracking import rotation_angle_deg
+from amb_harness.metrics.kinematics import axis_errors, grid_errors, joint_types
+from amb_harness.metrics.surfel_model import (
+    MESH_SAMPLES, mesh_as_discs, model_against_mesh, model_to_mesh, sample_mesh, seen_mask
+)
+from amb_harness.metrics.true_axes import true_axes_in_camera
 from amb_harness.runs.chain import hand_model_state
+from amb_harness.runs.ik_grid import run_grid
+from amb_harness.support.core import amb_core
+from amb_harness.support.model_file import load_model
+from amb_harness.support.rotations import rotation_angle_deg
 
 VIEW_EVERY = 6
 GRID_STEPS = 3
@@ -48,7 +50,6 @@ def T_hand_model(run, world, camera):
 def score_hand_model(run, world, camera):
     """rms_mm, coverage, seen_mesh_samples, model_to_mesh_rms_mm, off_mesh_surfel_fraction, drift_mm and
     drift_deg of the chain's hand model."""
-    import amb_core
     record = finished(run, "hand_model")
     if record is None:
         return

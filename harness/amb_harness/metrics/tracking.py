@@ -1,9 +1,7 @@
 """Tracked hand poses against the truth."""
 import numpy as np
 
-
-def rotation_angle_deg(rotation):
-    return float(np.degrees(np.arccos(np.clip((np.trace(rotation) - 1.0) / 2.0, -1.0, 1.0))))
+from amb_harness.support.rotations import rotation_vector
 
 
 def tracking_errors(poses, truths, T_hand_model, model_point):
@@ -11,7 +9,6 @@ def tracking_errors(poses, truths, T_hand_model, model_point):
     (T_cam_hand per frame; the model frame sits at T_hand_model in the hand's): per tracked frame,
     model_point's error along the camera's x, y, z (metres) and the rotation error as a rotation vector
     (radians)."""
-    from scipy.spatial.transform import Rotation
     point = np.append(model_point, 1.0)
     translation, rotation = [], []
     for T, T_cam_hand in zip(poses, truths):
@@ -19,5 +16,32 @@ def tracking_errors(poses, truths, T_hand_model, model_point):
             continue
         truth = T_cam_hand @ T_hand_model
         translation.append((T @ point)[:3] - (truth @ point)[:3])
-        rotation.append(Rotation.from_matrix(truth[:3, :3].T @ T[:3, :3]).as_rotvec())
+        rotation.append(rotation_vector(truth[:3, :3].T @ T[:3, :3]))
     return np.reshape(translation, (-1, 3)), np.reshape(rotation, (-1, 3))
+
+
+def precision_and_accuracy(poses):
+    position_std, rotation_std = [], []
+    for pose in poses:
+        if len(pose["points"]) < 2:
+            continue
+        position_std.append(pose["points"].std(axis=0, ddof=1))
+        mean = pose["rotations"][0]
+        vectors = np.array([rotation_vector(R @ mean.T) for R in pose["rotations"]])
+        rotation_std.append(vectors.std(axis=0, ddof=1))
+    position_axes = 1000 * np.mean(position_std, axis=0)
+    rotation_axes = np.degrees(np.mean(rotation_std, axis=0))
+    measured = [pose["points"].mean(axis=0) for pose in poses]
+    true = [pose["true_point"] for pose in poses]
+    errors = [abs(np.linalg.norm(measured[i] - measured[j]) - np.linalg.norm(true[i] - true[j]))
+              for i in range(len(poses)) for j in range(i + 1, len(poses))]
+    distances = [np.linalg.norm(true[i] - true[j]) for i in range(len(poses)) for j in range(i + 1, len(poses))]
+    return {
+        "precision_mm": float(position_axes.max()),
+        "precision_deg": float(rotation_axes.max()),
+        "accuracy_mm": float(1000 * np.mean(errors)),
+        "accuracy_std_mm": float(1000 * np.std(errors)),
+        "precision_mm_xyz": [float(v) for v in position_axes],
+        "precision_deg_xyz": [float(v) for v in rotation_axes],
+        "test_point_distances_mm": [float(1000 * min(distances)), float(1000 * max(distances))],
+    }

@@ -20,7 +20,7 @@ class RecordedFrame:
 def grab_frame(world):
     """The world's next frame with the true hand pose of it."""
     frame = world.capture()
-    return RecordedFrame(frame.depth_mm, frame.rgb, frame.time, world.frame_truth().T_cam_hand)
+    return RecordedFrame(frame.depth_mm, frame.rgb, frame.time_s, world.frame_truth().T_cam_hand)
 
 
 def move_and_record(world, target, speeds):
@@ -45,9 +45,9 @@ def record_arm_motion(world, joint_names):
 def settle(world, timeout_s=20.0):
     """Advances the world by camera periods until every joint has stopped at its target."""
     dt = 1.0 / world.description.camera.rate_hz
-    end = world.time + timeout_s
+    end = world.time_s + timeout_s
     world.advance(dt)
     while not world.is_settled():
-        if world.time > end:
+        if world.time_s > end:
             raise RuntimeError(f"the joints did not settle within {timeout_s} s")
         world.advance(dt)

@@ -13,10 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from amb_harness.hand_scenes import make_scene
-from amb_harness.robot_description import load_robot_description
 from amb_harness.sim import SimWorld
-from amb_harness.sim_robot import SimCamera, SimRobot
+from amb_harness.sim.hand_scenes import make_scene
+from amb_harness.sim.robot import SimCamera, SimRobot
+from amb_harness.support.core import amb_core
+from amb_harness.support.robot_description import load_robot_description
 
 
 class NotingCamera(SimCamera):
@@ -28,7 +29,7 @@ class NotingCamera(SimCamera):
 
     def grab(self):
         grabbed = super().grab()
-        self.noted.append((self.last.time, self.world.measured_positions()))
+        self.noted.append((self.last.time_s, self.world.measured_positions()))
         return grabbed
 
 
@@ -65,7 +66,6 @@ def run_chain(robot_file, seed, distractors, folder, layers=(), overrides="", re
     run there, which must have had the same seed), over devices(world) -> (robot, camera); score(run,
     world, camera), when given, fills run.scores with the world still open. ValueError when the chain
     cannot start (its message says why)."""
-    import amb_core
     description = load_robot_description(robot_file)
     scene = make_scene(description, seed, distractors)
     folder = Path(folder)

@@ -1,8 +1,8 @@
 """The simulated robot served as devices to amb-host run in its own process (hardware in the loop).
 
 amb-host sees only devices: the EPOS drives on a CAN socketpair (amb_core.SimulatedDrives, whose motors are
-the world's joints, epos_sim_robot.WorldJoints) and the Kinect as a live device of the project's OpenNI2
-driver (a Unix socket it connects to, firmware_host/openni2/live_protocol.hpp). The chain that runs is the
+the world's joints, sim/epos_robot.py's WorldJoints) and the Kinect as a live device of the project's OpenNI2
+driver (a Unix socket it connects to, firmware_host/devices/openni2/live_protocol.hpp). The chain that runs is the
 onboard program's own. Two clocks:
 - lock-step (the default): the host's clock is the world's (firmware_host/can/lockstep_clock.hpp); its every
   wait is a request that moves the world, the drives and the camera on, so the run is the same however
@@ -14,6 +14,7 @@ onboard program's own. Two clocks:
 
 The camera's frames are noted with the robot's readings at each, for scoring as runs/chain.py does.
 """
+import json
 import os
 import select
 import signal
@@ -25,16 +26,17 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from amb_harness.epos_sim_robot import WorldJoints
-from amb_harness.hand_scenes import make_scene
-from amb_harness.paths import BUILD, ROOT
-from amb_harness.robot_description import exploratory_limits, load_robot_description
 from amb_harness.runs.chain import ChainRun
 from amb_harness.sim import SimWorld
+from amb_harness.sim.epos_robot import WorldJoints
+from amb_harness.sim.hand_scenes import make_scene
+from amb_harness.support.core import amb_core
+from amb_harness.support.paths import WITH_FIXTURE_DRIVER, amb_host, fixture_driver
+from amb_harness.support.robot_description import exploratory_limits, load_robot_description
 
-HOST = BUILD / "firmware_host" / "app" / "amb-host"
-DRIVER = BUILD / "firmware_host" / "openni2" / "libamb_fixture.so.0"
-WITH_DRIVER = ROOT / "firmware_host" / "openni2" / "with_fixture_driver.sh"
+HOST = amb_host()
+DRIVER = fixture_driver()
+WITH_DRIVER = WITH_FIXTURE_DRIVER
 SILENT_HOST_S = 120.0   # real seconds without a clock request from a live host: it has hung
 
 
@@ -68,7 +70,6 @@ class DeviceServer:
 
     def __init__(self, world, robot_file, scratch, can_interface=None):
         """can_interface: a SocketCAN interface (vcan0) both ends open; None: a socketpair."""
-        import amb_core
         self.world = world
         self.period_s = 1.0 / world.description.camera.rate_hz
         self.clock_host, self.clock = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
@@ -159,8 +160,8 @@ class DeviceServer:
                 return
 
     def _send_frame(self, now):
-        if self.world.time < now:
-            self.world.advance(now - self.world.time)
+        if self.world.time_s < now:
+            self.world.advance(now - self.world.time_s)
         frame = self.world.capture()
         self.frames_sent += 1
         header = b"FRAM" + struct.pack("<IQ", self.frames_sent, round(now * 1e6))
@@ -186,7 +187,6 @@ class DevicesRun(ChainRun):
 
 def chain_result(folder, layers, returncode):
     """amb_core.run_chain's result, read from the folder's run.jsonl that amb-host wrote."""
-    import json
     path = Path(folder) / "run.jsonl"
     records = [json.loads(line) for line in path.read_text().splitlines()] if path.exists() else []
     failed = next((r for r in records if r["status"] != "ok"), None)

@@ -11,7 +11,7 @@ class Frame:
     simulated time; index counts captures."""
     depth_mm: np.ndarray
     rgb: np.ndarray
-    time: float
+    time_s: float
     index: int
 
 
@@ -22,7 +22,7 @@ class FrameTruth:
     body's frame. hand_mask: pixels where the hand is the nearest surface. joints_true, joints_measured:
     joint angles (rad) in the description's order; measured = true - power-on offset. depth_noise_free_m:
     the rendered depth before the Kinect's noise (float32 metres, 0 where nothing is)."""
-    time: float
+    time_s: float
     T_cam_hand: np.ndarray
     T_base_cam: np.ndarray
     hand_mask: np.ndarray

@@ -40,7 +40,7 @@ class SimWorld:
         offsets_seed, depth_seed, colour_seed, distractor_seed = np.random.SeedSequence(seed).spawn(4)
         offsets = self._homing_offsets(homing_offsets, np.random.default_rng(offsets_seed))
         start = self._start_positions(start_positions)
-        self.time = 0.0
+        self.time_s = 0.0
         self._profiles = JointProfiles(description.joints, start, offsets)
         self._distractors = Distractors(self.scene, np.random.default_rng(distractor_seed), TABLE_TOP_Z_M, FLOOR_Z_M)
         self.model, camera_name = build_model(description, self.scene, self._distractors)
@@ -65,25 +65,25 @@ class SimWorld:
         """Starts a move of every joint to targets_rad (the robot's own, encoder frame) at max_speeds_rad_s
         (None: each joint's maximum). A target outside the joint limits raises JointLimitError naming the
         joint, and nothing moves."""
-        self._profiles.command(self.time, targets_rad, max_speeds_rad_s)
+        self._profiles.command(self.time_s, targets_rad, max_speeds_rad_s)
 
     def advance(self, dt):
         """Moves simulated time on by dt seconds."""
         if not (isinstance(dt, numbers.Real) and math.isfinite(dt) and dt >= 0):
             raise ValueError(f"advance: dt must be a finite number of seconds >= 0, got {dt!r}")
-        self.time += dt
+        self.time_s += dt
 
     def measured_positions(self):
         """What the incremental encoders read (rad): true angle - power-on offset."""
-        return self._profiles.measured(self.time)
+        return self._profiles.measured(self.time_s)
 
     def true_positions(self):
         self.truth_reads += 1
-        return self._profiles.true(self.time)
+        return self._profiles.true(self.time_s)
 
     def is_settled(self):
         """Every joint has reached its target and stopped."""
-        return self._profiles.settled(self.time)
+        return self._profiles.settled(self.time_s)
 
     # -- the Kinect --------------------------------------------------------------------------------
     def capture(self, depth=True):
@@ -92,7 +92,7 @@ class SimWorld:
         that only looks at colour; the colour is the same either way."""
         self._render_noise_free()
         frame = Frame(depth_mm=self._noise.depth_mm(self._depth_noise_free) if depth else None,
-                      rgb=self._noise.colour(self._rgb_noise_free), time=self.time, index=self._frame_index)
+                      rgb=self._noise.colour(self._rgb_noise_free), time_s=self.time_s, index=self._frame_index)
         self._frame_index += 1
         return frame
 
@@ -111,7 +111,7 @@ class SimWorld:
         T_base_cam = self._pose_of(self._camera_body)
         T_cam_hand = np.linalg.inv(T_base_cam) @ self._pose_of(self._hand_body)
         measured = self.measured_positions()
-        return FrameTruth(time=self.time, T_cam_hand=T_cam_hand, T_base_cam=T_base_cam,
+        return FrameTruth(time_s=self.time_s, T_cam_hand=T_cam_hand, T_base_cam=T_base_cam,
                           hand_mask=self._camera.segment(self.data, self._hand_geoms),
                           joints_true=measured + self._profiles.offsets, joints_measured=measured,
                           depth_noise_free_m=self._depth_noise_free.copy())
@@ -164,20 +164,20 @@ class SimWorld:
 
     # -- inside ------------------------------------------------------------------------------------
     def _render_noise_free(self):
-        if self._rendered_time != self.time:
+        if self._rendered_time != self.time_s:
             self._pose_world()
             self._camera.render(self.data, self._rgb_noise_free, self._depth_noise_free)
-            self._rendered_time = self.time
+            self._rendered_time = self.time_s
 
     def _pose_world(self):
         """Puts the joints, distractors and lights where they are at the current time."""
-        if self._posed_time == self.time:
+        if self._posed_time == self.time_s:
             return
-        self.data.qpos[self._qpos_addresses] = self._profiles.true(self.time)
-        self._distractors.place(self.model, self.data, self.time)
+        self.data.qpos[self._qpos_addresses] = self._profiles.true(self.time_s)
+        self._distractors.place(self.model, self.data, self.time_s)
         mujoco.mj_kinematics(self.model, self.data)
         mujoco.mj_camlight(self.model, self.data)
-        self._posed_time = self.time
+        self._posed_time = self.time_s
 
     def _pose_of(self, body, data=None):
         if data is None:

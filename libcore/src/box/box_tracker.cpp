@@ -8,6 +8,7 @@
 #include "amb/box/projection.hpp"
 #include "amb/box/se3.hpp"
 #include "amb/cloud/rigid_transform.hpp"
+#include "amb/core/image_checks.hpp"
 
 namespace amb {
 namespace {
@@ -24,7 +25,7 @@ amb_direct_config direct_config(const amb_box_tracker_config &c) { return {kMaxT
 
 // A track step's parameters: alpha (Eq. 6.14) and the hinge angle changes (Eq. 6.12).
 struct Motion {
-    Twist alpha = Twist::Zero();
+    Vector6 alpha = Vector6::Zero();
     double hinge_change[AMB_BOX_MAX_HINGES] = {};
 };
 
@@ -95,11 +96,8 @@ void BoxTracker::lay_out(MemoryLayout &layout, const Config &c, BoxTracker *self
 int BoxTracker::check_frame(const amb_box_frame &f) {
     if (!f.edges || !f.gradient_x || !f.gradient_y || !f.hue_saturation)
         return error_.fail(AMB_E_INVALID_ARGUMENT, "a frame image (edges, gradients or hue_saturation) is NULL");
-    if (f.width != config_.camera.width || f.height != config_.camera.height)
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "frame is %dx%d, the camera %dx%d", f.width, f.height,
-                           config_.camera.width, config_.camera.height);
-    if (f.stride < f.width) return error_.fail(AMB_E_INVALID_ARGUMENT, "stride %d is less than width %d", f.stride, f.width);
-    return AMB_OK;
+    return check_image(f.edges, f.width, f.height, f.stride, f.width, config_.camera.width, config_.camera.height,
+                       "frame", error_);
 }
 
 int BoxTracker::check_state(const BoxModel &model, const amb_box_state &s) {

@@ -5,6 +5,7 @@
 #include "amb/cloud/depth_cloud.hpp"
 #include "amb/cloud/depth_reading.hpp"
 #include "amb/cloud/rigid_transform.hpp"
+#include "amb/core/image_checks.hpp"
 
 namespace amb {
 
@@ -50,10 +51,10 @@ int DepthCloud::keep_blocks(const std::uint8_t *block_mask, std::int32_t blocks_
 int DepthCloud::drop_static(const amb_depth_image &reference, const double T_ref_now[16], double tolerance_m,
                             std::int32_t &dropped) {
     const amb_intrinsics &k = config_.camera;
-    if (!reference.depth_mm || reference.width != k.width || reference.height != k.height ||
-        reference.stride < reference.width)
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "the reference depth image is %dx%d (stride %d), not the camera's %dx%d",
-                           reference.width, reference.height, reference.stride, k.width, k.height);
+    if (const int status = check_image(reference.depth_mm, reference.width, reference.height, reference.stride,
+                                       reference.width, k.width, k.height, "the reference depth image", error_);
+        status != AMB_OK)
+        return status;
     const Matrix4 T = transform_from_row_major(T_ref_now);
     if (!is_rigid_transform(T)) return error_.fail(AMB_E_INVALID_ARGUMENT, "T_ref_now is not a rigid transform");
     if (!(tolerance_m > 0) || !std::isfinite(tolerance_m))

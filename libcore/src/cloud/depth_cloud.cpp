@@ -10,6 +10,7 @@
 #include "amb/cloud/depth_smoothing.hpp"
 #include "amb/cloud/erosion.hpp"
 #include "amb/cloud/normals.hpp"
+#include "amb/core/image_checks.hpp"
 
 namespace amb {
 namespace {
@@ -99,20 +100,15 @@ void DepthCloud::lay_out(MemoryLayout &layout, const Config &c, DepthCloud *self
 
 int DepthCloud::check_frame(const amb_depth_image &depth, const amb_rgb_image *rgb, const amb_cloud_box *box) {
     const amb_intrinsics &k = config_.camera;
-    if (!depth.depth_mm) return error_.fail(AMB_E_INVALID_ARGUMENT, "depth image has no pixels");
-    if (depth.width != k.width || depth.height != k.height)
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "depth image is %dx%d, the camera %dx%d", depth.width,
-                           depth.height, k.width, k.height);
-    if (depth.stride < depth.width)
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "stride %d is less than width %d", depth.stride, depth.width);
+    if (const int status = check_image(depth.depth_mm, depth.width, depth.height, depth.stride, depth.width, k.width,
+                                       k.height, "depth image", error_);
+        status != AMB_OK)
+        return status;
     if (rgb) {
-        if (!rgb->rgb) return error_.fail(AMB_E_INVALID_ARGUMENT, "colour image has no pixels");
-        if (rgb->width != k.width || rgb->height != k.height)
-            return error_.fail(AMB_E_INVALID_ARGUMENT, "colour image is %dx%d, the depth image %dx%d", rgb->width,
-                               rgb->height, k.width, k.height);
-        if (rgb->stride < 3 * rgb->width)
-            return error_.fail(AMB_E_INVALID_ARGUMENT, "colour stride %d bytes is less than 3 * width %d",
-                               rgb->stride, rgb->width);
+        if (const int status = check_image(rgb->rgb, rgb->width, rgb->height, rgb->stride, 3 * rgb->width, k.width,
+                                           k.height, "colour image", error_);
+            status != AMB_OK)
+            return status;
     }
     return box ? check_box(*box, error_) : AMB_OK;
 }

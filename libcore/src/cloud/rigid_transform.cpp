@@ -13,10 +13,14 @@ bool is_rigid_transform(const Matrix4 &t, double tolerance) {
            std::abs(r.determinant() - 1.0) <= tolerance;
 }
 
+Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d &omega) {
+    const double angle = omega.norm();
+    return angle > 0.0 ? Eigen::Matrix3d(Eigen::AngleAxisd(angle, omega / angle)) : Eigen::Matrix3d::Identity();
+}
+
 Matrix4 transform_from_rotation_vector(const Eigen::Vector3d &omega, const Eigen::Vector3d &translation) {
     Matrix4 t = Matrix4::Identity();
-    const double angle = omega.norm();
-    if (angle > 0.0) t.topLeftCorner<3, 3>() = Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix();
+    t.topLeftCorner<3, 3>() = rotation_from_vector(omega);
     t.topRightCorner<3, 1>() = translation;
     return t;
 }

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "amb/flow/subpixel.hpp"
+#include "amb/core/image_checks.hpp"
 
 namespace amb {
 namespace {
@@ -105,12 +106,10 @@ void BlockFlow::fill_rank_tables() {
 }
 
 int BlockFlow::push(const amb_grey_image &frame) {
-    if (!frame.pixels) return error_.fail(AMB_E_INVALID_ARGUMENT, "frame has no pixels");
-    if (frame.width != config_.width || frame.height != config_.height)
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "frame is %dx%d, the flow was configured for %dx%d", frame.width,
-                           frame.height, config_.width, config_.height);
-    if (frame.stride < frame.width)
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "stride %d is less than width %d", frame.stride, frame.width);
+    if (const int status = check_image(frame.pixels, frame.width, frame.height, frame.stride, frame.width,
+                                       config_.width, config_.height, "frame", error_);
+        status != AMB_OK)
+        return status;
 
     std::swap(previous_, latest_);
     if (config_.normalise_brightness)

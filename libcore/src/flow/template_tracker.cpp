@@ -1,5 +1,6 @@
 // template_tracker.cpp: exhaustive zero-mean NCC search with a parabolic sub-pixel peak (Sec. 4.2.2).
 #include "amb/flow/template_tracker.hpp"
+#include "amb/core/image_checks.hpp"
 
 #include <cmath>
 
@@ -45,13 +46,8 @@ void TemplateTracker::lay_out(MemoryLayout &layout, const Config &c, TemplateTra
 }
 
 int TemplateTracker::check_image(const amb_grey_image &image) {
-    if (!image.pixels) return error_.fail(AMB_E_INVALID_ARGUMENT, "image has no pixels");
-    if (image.width != config_.width || image.height != config_.height)
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "image is %dx%d, the tracker was configured for %dx%d", image.width,
-                           image.height, config_.width, config_.height);
-    if (image.stride < image.width)
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "stride %d is less than width %d", image.stride, image.width);
-    return AMB_OK;
+    return amb::check_image(image.pixels, image.width, image.height, image.stride, image.width, config_.width,
+                       config_.height, "image", error_);
 }
 
 int TemplateTracker::set(const amb_grey_image &image, const amb_pixel_box &box, const std::uint8_t *mask,

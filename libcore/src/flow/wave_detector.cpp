@@ -7,7 +7,6 @@
 namespace amb {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr std::int32_t kMaxBlocks = 1 << 20;
 constexpr std::int32_t kMaxFrames = 1 << 16;
 // A series whose spread (root of the summed squared deviations) is below this did not move: its
@@ -127,7 +126,7 @@ void WaveDetector::build_delayed_signals(const amb_wave_signal &s) {
         double sum = 0.0;
         for (std::int32_t i = 0; i < frames_; ++i) {
             const double t = times_[i] - s.start_time_s;
-            row[i] = (t >= 0.0 && t <= duration) ? static_cast<float>(std::sin(2.0 * kPi * s.frequency_hz * (t - delay)))
+            row[i] = (t >= 0.0 && t <= duration) ? static_cast<float>(std::sin(2.0 * M_PI * s.frequency_hz * (t - delay)))
                                                  : 0.0f;
             sum += row[i];
         }

@@ -123,7 +123,7 @@ void AxisFit::solve_revolute(const Vec3 &reference, amb_axis_estimate &estimate)
         const Mat3 a = rotation(k) * first_t;
         const Vec3 sine_axis(a(2, 1) - a(1, 2), a(0, 2) - a(2, 0), a(1, 0) - a(0, 1));
         double angle = std::atan2(0.5 * u.dot(sine_axis), 0.5 * (a.trace() - 1.0));
-        angle += 2.0 * kPi * std::round((previous - angle) / (2.0 * kPi));
+        angle += 2.0 * M_PI * std::round((previous - angle) / (2.0 * M_PI));
         motion_[k] = previous = angle;
     }
     estimate.joint.type = AMB_JOINT_REVOLUTE;
@@ -153,7 +153,7 @@ namespace {
 // The refinement's unknowns, as offsets from its start: the direction u0 + a e1 + b e2 (normalised), the
 // point c0 + c e1 + d e2, the hand's pose at the first reading exp([r]x) R_0 and t_0 + s.
 using Params = Eigen::Matrix<double, 10, 1>;
-using Residual = Vec6;
+using Residual = Vector6;
 // Weight of rotation against translation: a rotation error of 1 rad counts as 5 cm (a hand's half size).
 constexpr double kRotationLever_m = 0.05;
 constexpr int kMaxIterations = 20;

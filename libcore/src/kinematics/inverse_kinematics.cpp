@@ -21,7 +21,7 @@ namespace {
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 struct PoseError {
-    Vec6 weighted;  // (position error, w * rotation error)
+    Vector6 weighted;  // (position error, w * rotation error)
     double position_m;
     double rotation_rad;
 };
@@ -94,14 +94,14 @@ int Chain::inverse(const Mat4 &target, const double *lower, const double *upper,
     return AMB_OK;
 }
 
-void Chain::take_step(const Mat4 &pose, const Vec6 &error, const double *lower, const double *upper,
+void Chain::take_step(const Mat4 &pose, const Vector6 &error, const double *lower, const double *upper,
                       const amb_ik_options &o, double *readings) {
     // Jacobian columns at the hand, in chain order (propagate() has just filled the prefixes).
     const Vec3 hand = pose.topRightCorner<3, 1>();
     for (std::int32_t i = 0; i < count_; ++i) {
         const Eigen::Map<const Mat4> before(prefix_ + 16 * i);
         const Vec3 s = before.topLeftCorner<3, 3>() * load_vec3(joints_[i].direction);
-        Eigen::Map<Vec6> column(columns_ + 6 * i);
+        Eigen::Map<Vector6> column(columns_ + 6 * i);
         if (joints_[i].type == AMB_JOINT_PRISMATIC) {
             column << s, Vec3::Zero();
         } else {
@@ -116,15 +116,15 @@ void Chain::take_step(const Mat4 &pose, const Vec6 &error, const double *lower, 
     // this step; the others share the damped step, which is then clamped to the limits.
     Mat6 jjt = Mat6::Identity() * (o.damping * o.damping);
     for (std::int32_t i = 0; i < count_; ++i) {
-        const Eigen::Map<const Vec6> column(columns_ + 6 * i);
+        const Eigen::Map<const Vector6> column(columns_ + 6 * i);
         const std::int32_t r = joints_[i].robot_joint;
         const double descent = column.dot(error);
         held_[i] |= (readings[r] <= lower[r] && descent < 0.0) || (readings[r] >= upper[r] && descent > 0.0);
         if (!held_[i]) jjt.noalias() += column * column.transpose();
     }
-    const Vec6 y = jjt.ldlt().solve(error);
+    const Vector6 y = jjt.ldlt().solve(error);
     for (std::int32_t i = 0; i < count_; ++i)
-        steps_[i] = held_[i] ? 0.0 : Eigen::Map<const Vec6>(columns_ + 6 * i).dot(y);
+        steps_[i] = held_[i] ? 0.0 : Eigen::Map<const Vector6>(columns_ + 6 * i).dot(y);
 
     double largest = 0.0;
     for (std::int32_t i = 0; i < count_; ++i) largest = std::max(largest, std::fabs(steps_[i]));

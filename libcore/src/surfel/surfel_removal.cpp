@@ -4,6 +4,7 @@
 
 #include "amb/cloud/depth_reading.hpp"
 #include "amb/surfel/surfel_model.hpp"
+#include "amb/core/image_checks.hpp"
 
 namespace amb {
 
@@ -69,9 +70,10 @@ int SurfelModel::mark_places(const Matrix4 &T_cam_model) {
 
 int SurfelModel::observe_left_behind(const amb_depth_image &depth, const Matrix4 &T_cam_now, double tolerance_m) {
     const amb_intrinsics &k = config_.camera;
-    if (depth.width != k.width || depth.height != k.height || depth.stride < depth.width)
-        return error_.fail(AMB_E_INVALID_ARGUMENT, "depth image %dx%d (stride %d) is not the camera's %dx%d",
-                           depth.width, depth.height, depth.stride, k.width, k.height);
+    if (const int status = check_image(depth.depth_mm, depth.width, depth.height, depth.stride, depth.width, k.width,
+                                       k.height, "depth image", error_);
+        status != AMB_OK)
+        return status;
     if (!is_rigid_transform(T_cam_now)) return error_.fail(AMB_E_INVALID_ARGUMENT, "T_cam_now is not a rigid transform");
     if (!(tolerance_m > 0) || !std::isfinite(tolerance_m))
         return error_.fail(AMB_E_INVALID_ARGUMENT, "tolerance_m %g must be > 0", tolerance_m);

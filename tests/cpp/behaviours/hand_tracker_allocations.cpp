@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 #include "behaviour_settings.hpp"
 #include "hand_tracker.hpp"
 #include "layer_configs.hpp"

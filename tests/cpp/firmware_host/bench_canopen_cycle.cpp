@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "can/bus_load.hpp"
+#include "devices/can/bus_load.hpp"
 #include "simulated_bert.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "can/candump_log.hpp"
+#include "devices/can/candump_log.hpp"
 #include "simulated_bert.hpp"
 
 int main(int argc, char **argv) {

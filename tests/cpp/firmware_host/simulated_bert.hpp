@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "amb/host/robot_config.hpp"
-#include "epos/simulated_epos_robot.hpp"
+#include "config/robot_config.hpp"
+#include "devices/epos/simulated_epos_robot.hpp"
 
 namespace amb::test {
 

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "can/bus_load.hpp"
+#include "devices/can/bus_load.hpp"
 
 namespace {
 

@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <string>
 
-#include "can/can_bus.hpp"
-#include "can/candump_log.hpp"
-#include "can/error_frame.hpp"
+#include "devices/can/can_bus.hpp"
+#include "devices/can/candump_log.hpp"
+#include "devices/can/error_frame.hpp"
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "can/candump_log.hpp"
-#include "can/pcapng_reader.hpp"
-#include "canopen/301/frame_decoder.hpp"
+#include "devices/can/candump_log.hpp"
+#include "devices/can/pcapng_reader.hpp"
+#include "devices/canopen/301/frame_decoder.hpp"
 
 namespace {
 

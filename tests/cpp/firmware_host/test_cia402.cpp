@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "canopen/402/drive_state.hpp"
-#include "canopen/402/profile_motion.hpp"
+#include "devices/canopen/402/drive_state.hpp"
+#include "devices/canopen/402/profile_motion.hpp"
 
 namespace {
 

@@ -8,11 +8,11 @@
 #include <sys/stat.h>
 #include <vector>
 
-#include "can/can_bus.hpp"
-#include "can/pcapng_reader.hpp"
-#include "canopen/301/cob_id.hpp"
-#include "canopen/301/frame_decoder.hpp"
-#include "canopen/301/sdo_client.hpp"
+#include "devices/can/can_bus.hpp"
+#include "devices/can/pcapng_reader.hpp"
+#include "devices/canopen/301/cob_id.hpp"
+#include "devices/canopen/301/frame_decoder.hpp"
+#include "devices/canopen/301/sdo_client.hpp"
 
 namespace {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
-#include "canopen/301/cob_id.hpp"
-#include "canopen/402/drive_state.hpp"
+#include "devices/canopen/301/cob_id.hpp"
+#include "devices/canopen/402/drive_state.hpp"
 #include "simulated_bert.hpp"
 
 namespace {

@@ -9,8 +9,8 @@
 #include <memory>
 #include <vector>
 
-#include "amb/host/joint_units.hpp"
-#include "epos/simulated_epos_robot.hpp"
+#include "config/joint_units.hpp"
+#include "devices/epos/simulated_epos_robot.hpp"
 #include "simulated_bert.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "amb/host/joint_units.hpp"
+#include "config/joint_units.hpp"
 
 namespace {
 

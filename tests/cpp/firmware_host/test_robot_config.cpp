@@ -5,8 +5,8 @@
 #include <string>
 #include <utility>
 
-#include "amb/host/joint_units.hpp"
-#include "amb/host/robot_config.hpp"
+#include "config/joint_units.hpp"
+#include "config/robot_config.hpp"
 #include "two_joint_robot.hpp"
 
 namespace {

@@ -5,12 +5,12 @@
 #include <cstring>
 #include <string>
 
-#include "can/can_bus.hpp"
-#include "canopen/301/cob_id.hpp"
-#include "canopen/301/object_dictionary.hpp"
-#include "canopen/301/sdo_abort.hpp"
-#include "canopen/301/sdo_client.hpp"
-#include "canopen/301/sdo_server.hpp"
+#include "devices/can/can_bus.hpp"
+#include "devices/canopen/301/cob_id.hpp"
+#include "devices/canopen/301/object_dictionary.hpp"
+#include "devices/canopen/301/sdo_abort.hpp"
+#include "devices/canopen/301/sdo_client.hpp"
+#include "devices/canopen/301/sdo_server.hpp"
 
 namespace {
 

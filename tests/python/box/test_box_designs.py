@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from amb_harness.box_sim import BoxDesign, Line, box_a, box_b, designs
-from amb_harness.box_sim.designs import distance_to_outline
-from amb_harness.box_sim.wrong_hinges import WRONG_PLACEMENTS, hinge_errors, wrong_hinge
+from amb_harness.metrics.hinges import WRONG_PLACEMENTS, hinge_errors, wrong_hinge
+from amb_harness.sim.box import BoxDesign, Line, box_a, box_b, designs
+from amb_harness.sim.box.designs import distance_to_outline
 
 
 def clockwise(points):

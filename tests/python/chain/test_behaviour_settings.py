@@ -1,11 +1,12 @@
 """The robot descriptions' [behaviours] tables: what the Python reader keeps of them is what the onboard
 chain's reader makes of them, for every robot; a bad key is refused with the chain's one-line message."""
 import math
+
 import pytest
 
-from amb_harness.behaviours import behaviour_settings
-from amb_harness.paths import ROBOTS
-from amb_harness.robot_description import exploratory_limits, load_robot_description
+from amb_harness.support.behaviour_settings import behaviour_settings
+from amb_harness.support.paths import ROBOTS
+from amb_harness.support.robot_description import exploratory_limits, load_robot_description
 
 ROBOT_FILES = sorted(ROBOTS.glob("*/*.toml"))
 

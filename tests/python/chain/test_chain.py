@@ -9,11 +9,11 @@ import pytest
 
 pytest.importorskip("mujoco")
 
-from amb_harness.epos_sim_robot import EposSimCamera, start_epos_robot  # noqa: E402
 from amb_harness.metrics.chain import score_chain  # noqa: E402
-from amb_harness.paths import ROBOTS  # noqa: E402
 from amb_harness.runs.chain import NotingCamera, run_chain, simulated_devices  # noqa: E402
-from amb_harness.sim_robot import SimRobot  # noqa: E402
+from amb_harness.sim.epos_robot import EposSimCamera, start_epos_robot  # noqa: E402
+from amb_harness.sim.robot import SimRobot  # noqa: E402
+from amb_harness.support.paths import ROBOTS  # noqa: E402
 
 BERT = ROBOTS / "bert" / "bert.toml"
 SEED = 70001

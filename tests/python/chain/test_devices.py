@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 from amb_harness.metrics.chain import score_hand_model
-from amb_harness.paths import ROBOTS
 from amb_harness.runs.devices import devices_available, run_chain_on_devices, terminate_host
+from amb_harness.support.paths import ROBOTS
 
 pytestmark = pytest.mark.skipif(devices_available() is not None, reason=f"no devices here: {devices_available()}")
 

@@ -5,8 +5,8 @@ import sys
 
 import pytest
 
-from amb_harness.measurement import available
-from amb_harness.paths import ROOT
+from amb_harness.support.measurement import available
+from amb_harness.support.paths import ROOT
 
 
 @pytest.mark.parametrize("kind", ["eval", "bench"])

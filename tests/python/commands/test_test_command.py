@@ -4,8 +4,8 @@ import os
 import subprocess
 import sys
 
-from amb_harness.paths import ROOT
-from amb_harness.skips import Skip, ci_failures
+from amb_harness.support.paths import ROOT
+from amb_harness.support.skips import Skip, ci_failures
 
 BREAK_AMB_CORE = '''import sys
 

@@ -1,12 +1,10 @@
 """The arithmetic behind amb eval hand-model and tracking, on cases with known answers."""
 import numpy as np
 import pytest
-
 from scipy.spatial.transform import Rotation
 
-from amb_harness.evals import tracking
 from amb_harness.metrics import surfel_model
-from amb_harness.metrics.tracking import tracking_errors
+from amb_harness.metrics.tracking import precision_and_accuracy, tracking_errors
 
 
 def test_distance_to_a_disc_is_along_its_normal_inside_and_to_its_rim_outside():
@@ -39,7 +37,7 @@ def test_precision_is_the_spread_of_repeats_and_accuracy_the_error_of_distances(
         angles = rng.normal(0, np.radians(0.05), 2000)
         rotations = [np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]]) for a in angles]
         poses.append({"points": points, "rotations": rotations, "true_point": true})
-    figures = tracking.precision_and_accuracy(poses)
+    figures = precision_and_accuracy(poses)
     assert figures["precision_mm_xyz"] == pytest.approx([0.2, 0.4, 0.1], rel=0.05)
     assert figures["precision_mm"] == pytest.approx(0.4, rel=0.05)
     assert figures["precision_deg_xyz"][2] == pytest.approx(0.05, rel=0.05)

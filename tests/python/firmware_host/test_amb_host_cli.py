@@ -5,10 +5,12 @@ import subprocess
 
 import pytest
 
+from amb_harness.support import paths
+
 
 @pytest.fixture(scope="module")
 def amb_host(build_dir):
-    program = build_dir / "firmware_host" / "app" / "amb-host"
+    program = paths.amb_host(build_dir)
     if not program.exists():
         pytest.fail(f"{program} was not built")
     return program
@@ -89,7 +91,7 @@ def test_config_memory_refuses_a_description_without_behaviours(amb_host, repo_r
 def test_config_check_agrees_with_the_harness_reader(amb_host, repo_root, robot):
     """Both readers of the same file: types, units, limits and encoder resolution joint by joint."""
     pytest.importorskip("mujoco")
-    from amb_harness.robot_description import load_robot_description
+    from amb_harness.support.robot_description import load_robot_description
 
     path = repo_root / "robots" / robot / f"{robot}.toml"
     description = load_robot_description(path)

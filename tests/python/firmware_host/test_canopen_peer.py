@@ -4,7 +4,8 @@ import os
 
 import pytest
 
-from amb_harness.evals import canopen as canopen_eval
+from amb_harness.metrics import canopen_capture
+from amb_harness.runs import canopen_peer, gtest_cases
 
 
 @pytest.fixture(scope="module")
@@ -22,10 +23,10 @@ def capture(shared_data, build_dir):
 
 
 def test_decoding_of_the_real_capture_matches_wireshark_on_every_frame(capture):
-    ours = canopen_eval.decode_with_amb_host(capture)
-    theirs = canopen_eval.parse_wireshark(capture.with_name("canopen_ok.wireshark.txt"))
+    ours = canopen_capture.decode_with_amb_host(capture)
+    theirs = canopen_capture.parse_wireshark(capture.with_name("canopen_ok.wireshark.txt"))
     assert len(theirs) == 149
-    matched, differences = canopen_eval.compare_with_wireshark(ours, theirs)
+    matched, differences = canopen_capture.compare_with_wireshark(ours, theirs)
     assert differences == []
     assert matched == 149
     statusword = ours[130]  # frame 131: node 1 answers the statusword read with 0x0140
@@ -33,7 +34,7 @@ def test_decoding_of_the_real_capture_matches_wireshark_on_every_frame(capture):
 
 
 def test_python_canopen_master_drives_our_simulated_epos_to_a_profile_move(build_dir, python_canopen):
-    result = canopen_eval.python_canopen_drives_simulated_epos(python_canopen, target=20000)
+    result = canopen_peer.python_canopen_drives_simulated_epos(python_canopen, target=20000)
     assert result["device_type"] == 0x00020192
     assert result["device_name"] == "EPOS 24/5 (simulated)"
     assert result["op_mode"] == "PROFILED POSITION"
@@ -43,7 +44,7 @@ def test_python_canopen_master_drives_our_simulated_epos_to_a_profile_move(build
 
 
 def test_our_master_configures_and_drives_a_python_canopen_local_node(build_dir, python_canopen):
-    result = canopen_eval.our_master_drives_local_node(python_canopen)
+    result = canopen_peer.our_master_drives_local_node(python_canopen)
     report = result["report"]
     assert report["error"] == ""
     assert report["device_type"] == 0x00020192                  # expedited upload
@@ -61,22 +62,22 @@ def test_our_master_configures_and_drives_a_python_canopen_local_node(build_dir,
 def test_a_fault_case_counts_as_safe_only_when_it_ran_and_passed(build_dir, tmp_path):
     # Without the shared capture its test skips: a skipped case proves nothing safe.
     env = dict(os.environ, AMB_SHARED_DATA=str(tmp_path / "absent"))
-    cases = {t["name"]: t for t in canopen_eval.gtest_cases("EposCapture.ReadsAll149Frames:EposFaults.FollowingErrorHalts", env)}
+    cases = {t["name"]: t for t in gtest_cases.gtest_cases("EposCapture.ReadsAll149Frames:EposFaults.FollowingErrorHalts", env)}
     assert cases["ReadsAll149Frames"]["result"] == "SKIPPED"
-    assert not canopen_eval.ran_and_passed(cases["ReadsAll149Frames"])
-    assert canopen_eval.ran_and_passed(cases["FollowingErrorHalts"])
+    assert not gtest_cases.ran_and_passed(cases["ReadsAll149Frames"])
+    assert gtest_cases.ran_and_passed(cases["FollowingErrorHalts"])
     failed = dict(cases["FollowingErrorHalts"], failures=[{"failure": "expected halt"}])
-    assert not canopen_eval.ran_and_passed(failed)
+    assert not gtest_cases.ran_and_passed(failed)
 
 
 def test_every_service_beside_sdo_is_decoded_as_python_canopen_reads_it(build_dir, python_canopen, tmp_path):
     from amb_harness.metrics import canopen_services
     log = canopen_services.session_log(tmp_path / "session.log")
-    decoded = canopen_eval.decode_with_amb_host(log)
+    decoded = canopen_capture.decode_with_amb_host(log)
     ours = canopen_services.ours_per_frame(decoded)
     nodes = sorted({f["node"] for f in decoded if f["node"]})
     theirs = canopen_services.python_canopen_per_frame(python_canopen, canopen_services.read_candump(log), nodes,
-                                                       canopen_eval.epos_object_dictionary)
+                                                       canopen_peer.epos_object_dictionary)
     counts, differences = canopen_services.compare_services(ours, theirs)
     assert differences == []
     for service, (alike, frames) in counts.items():

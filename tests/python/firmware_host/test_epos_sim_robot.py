@@ -7,11 +7,11 @@ import pytest
 pytest.importorskip("mujoco")
 amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
 
-from amb_harness.epos_sim_robot import EposSimCamera, WorldJoints, start_epos_robot  # noqa: E402
-from amb_harness.hand_scenes import box_iou, hand_box, make_scene  # noqa: E402
-from amb_harness.robot_description import load_robot_description  # noqa: E402
 from amb_harness.sim import SimWorld  # noqa: E402
-from amb_harness.sim_robot import SimCamera, SimRobot  # noqa: E402
+from amb_harness.sim.epos_robot import EposSimCamera, WorldJoints, start_epos_robot  # noqa: E402
+from amb_harness.sim.hand_scenes import box_iou, hand_box, make_scene  # noqa: E402
+from amb_harness.sim.robot import SimCamera, SimRobot  # noqa: E402
+from amb_harness.support.robot_description import load_robot_description  # noqa: E402
 
 WAVE_SCENE_SEED = 5
 
@@ -28,7 +28,7 @@ def max_speeds(description):
 def test_a_move_over_the_bus_moves_the_world_joint_in_the_buses_time(description):
     with SimWorld(description, seed=3) as world:
         robot = start_epos_robot(world)
-        assert world.time == pytest.approx(robot.now_s(), abs=1e-12) and world.time > 0
+        assert world.time_s == pytest.approx(robot.now_s(), abs=1e-12) and world.time_s > 0
         start, _ = robot.read_positions()
         assert start == pytest.approx(world.measured_positions(), abs=1e-4)
         wrist = description.joint_names.index("wrist_flexion")

@@ -38,7 +38,7 @@ def test_bad_positions_are_refused_naming_the_shape():
 @pytest.fixture(scope="module")
 def description():
     pytest.importorskip("mujoco")
-    from amb_harness.robot_description import load_robot_description
+    from amb_harness.support.robot_description import load_robot_description
     return load_robot_description()
 
 

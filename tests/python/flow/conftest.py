@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from amb_harness.opencv_samples import SampleUnavailable, sample_paths
+from amb_harness.support.opencv_samples import SampleUnavailable, sample_paths
 
 
 @pytest.fixture(scope="session")

@@ -5,7 +5,7 @@ from types import SimpleNamespace
 import numpy as np
 from PIL import Image
 
-from amb_harness.figures.hand_finding import draw_centring_paths
+from amb_harness.drawing.hand_finding import draw_centring_paths
 
 CAMERA = SimpleNamespace(cx=319.5, cy=239.5, width=640, height=480)
 

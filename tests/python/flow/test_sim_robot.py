@@ -5,10 +5,10 @@ import pytest
 
 pytest.importorskip("mujoco")
 
-from amb_harness.robot_description import load_robot_description  # noqa: E402
 from amb_harness.sim import JointLimitError, SimWorld  # noqa: E402
-from amb_harness.robot_description import exploratory_limits  # noqa: E402
-from amb_harness.sim_robot import SimCamera, SimRobot  # noqa: E402
+from amb_harness.sim.robot import SimCamera, SimRobot  # noqa: E402
+from amb_harness.support.robot_description import exploratory_limits  # noqa: E402
+from amb_harness.support.robot_description import load_robot_description  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -30,7 +30,7 @@ def test_grab_advances_one_camera_period_and_settling_reaches_the_target(descrip
         robot.command_positions(target.tolist(), [j.max_speed_rad_s for j in description.joints])
         assert robot.wait_until_settled(5.0)
         assert robot.read_positions()[0][wrist] == pytest.approx(target[wrist], abs=1e-4)
-        assert world.time > time_s
+        assert world.time_s > time_s
 
 
 def test_a_command_outside_the_exploratory_limits_is_refused_and_counted(description):

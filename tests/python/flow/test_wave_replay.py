@@ -9,12 +9,12 @@ import pytest
 pytest.importorskip("mujoco")
 amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
 
-from amb_harness.hand_scenes import box_iou, hand_box, make_scene  # noqa: E402
-from amb_harness.robot_description import load_robot_description  # noqa: E402
+from amb_harness.runs.wave_recording import GreyKeepingCamera, episode_capacity, replay_first_episode  # noqa: E402
 from amb_harness.sim import SimWorld  # noqa: E402
-from amb_harness.behaviours import behaviour_settings  # noqa: E402
-from amb_harness.sim_robot import SimRobot  # noqa: E402
-from amb_harness.wave_recording import RecordingCamera, episode_capacity, replay_first_episode  # noqa: E402
+from amb_harness.sim.hand_scenes import box_iou, hand_box, make_scene  # noqa: E402
+from amb_harness.sim.robot import SimRobot  # noqa: E402
+from amb_harness.support.behaviour_settings import behaviour_settings  # noqa: E402
+from amb_harness.support.robot_description import load_robot_description  # noqa: E402
 
 SCENE_SEED = 2      # a scene with distractors (a sliding box, a pendulum) and flickering light
 
@@ -25,7 +25,7 @@ def located():
     scene = make_scene(description, SCENE_SEED, distractors=True)
     config = behaviour_settings(description)["find_hand"]
     with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
-        camera = RecordingCamera(world, episode_capacity(config, description.camera.rate_hz))
+        camera = GreyKeepingCamera(world, episode_capacity(config, description.camera.rate_hz))
         location = amb_core.locate_hand_with_wave(SimRobot(world), camera, str(description.path))
         truth = hand_box(world.frame_truth().hand_mask)
     return scene, config, camera, location, truth

@@ -1,4 +1,4 @@
-"""The IK grid test's solver (kinematics/grid_test.py): a target within reach is solved; one out of reach
+"""The IK grid test's solver (runs/ik_grid.py): a target within reach is solved; one out of reach
 comes back unsolved with the nearest attempt, and the joint that attempt left on its limit is named."""
 from types import SimpleNamespace
 
@@ -7,7 +7,7 @@ import pytest
 
 amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
 
-from amb_harness.kinematics.grid_test import joints_at_limits, solve  # noqa: E402
+from amb_harness.runs.ik_grid import joints_at_limits, solve  # noqa: E402
 
 LOWER, UPPER = np.array([-2.0, -2.0]), np.array([2.0, 0.0])  # the elbow bends one way only
 ARM = SimpleNamespace(joints=[SimpleNamespace(name="shoulder"), SimpleNamespace(name="elbow")])

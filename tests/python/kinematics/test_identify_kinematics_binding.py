@@ -53,7 +53,7 @@ def test_unknown_settings_and_an_unfinished_model_are_refused():
     joints = [{"name": "j0", "group": "arm", "lower": -1.0, "upper": 1.0, "max_speed": 0.5}]
     with pytest.raises(ValueError, match="unknown setting 'sweep_speed'"):
         amb_core.IdentifyKinematics("x", joints, np.zeros(1), {"sweep_speed": 1.0})
-    with pytest.raises(RuntimeError, match="outside its limits"):
+    with pytest.raises(amb_core.InvalidArgument, match="outside its limits"):
         amb_core.IdentifyKinematics("x", joints, np.array([2.0]))
     behaviour = amb_core.IdentifyKinematics("x", joints, np.zeros(1))
     with pytest.raises(RuntimeError, match="not complete"):

@@ -2,8 +2,8 @@
 axis, which has a direction alone, where the chain reaches the next joint (or the hand)."""
 import numpy as np
 
-from amb_harness.kinematics.figures import skeleton_points
-from amb_harness.kinematics.model_file import KinematicModelFile
+from amb_harness.drawing.kinematics import skeleton_points
+from amb_harness.support.model_file import KinematicModelFile
 
 
 def joint(kind, direction, point):

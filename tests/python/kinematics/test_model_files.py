@@ -10,7 +10,8 @@ import pytest
 
 amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
 
-from amb_harness.kinematics.model_file import load_model  # noqa: E402
+from amb_harness.support import paths  # noqa: E402
+from amb_harness.support.model_file import load_model  # noqa: E402
 
 
 def random_model(rng, n=9):
@@ -36,7 +37,7 @@ def random_model(rng, n=9):
 
 @pytest.fixture(scope="module")
 def amb_host(build_dir):
-    program = build_dir / "firmware_host" / "app" / "amb-host"
+    program = paths.amb_host(build_dir)
     if not program.exists():
         pytest.fail(f"{program} is not built")
     return program

@@ -6,12 +6,12 @@ import pytest
 
 amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
 
-from amb_harness.kinematics.errors import angle_deg  # noqa: E402
-from amb_harness.kinematics.model_file import load_model  # noqa: E402
-from amb_harness.kinematics.true_axes import true_axes_in_camera  # noqa: E402
-from amb_harness.paths import ROBOTS  # noqa: E402
-from amb_harness.robot_description import PRISMATIC, REVOLUTE, load_robot_description  # noqa: E402
+from amb_harness.metrics.kinematics import angle_deg  # noqa: E402
+from amb_harness.metrics.true_axes import true_axes_in_camera  # noqa: E402
 from amb_harness.runs.chain import run_chain  # noqa: E402
+from amb_harness.support.model_file import load_model  # noqa: E402
+from amb_harness.support.paths import ROBOTS  # noqa: E402
+from amb_harness.support.robot_description import PRISMATIC, REVOLUTE, load_robot_description  # noqa: E402
 
 RAIL = ROBOTS / "bert_rail" / "bert_rail.toml"
 MAX_DIRECTION_ERROR_DEG = 1.0

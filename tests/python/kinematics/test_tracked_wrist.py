@@ -9,9 +9,9 @@ amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built 
 
 from scipy.spatial.transform import Rotation  # noqa: E402
 
-from amb_harness.paths import ROBOTS  # noqa: E402
 from amb_harness.runs.arm_motion import move_and_record  # noqa: E402
 from amb_harness.runs.chain import run_chain  # noqa: E402
+from amb_harness.support.paths import ROBOTS  # noqa: E402
 
 BERT = ROBOTS / "bert" / "bert.toml"
 TURN_RAD = 0.3

@@ -13,11 +13,11 @@ import pytest
 
 amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
 
-from amb_harness.kinematics.errors import angle_deg  # noqa: E402
-from amb_harness.kinematics.model_file import load_model  # noqa: E402
-from amb_harness.kinematics.true_axes import line_distance, true_axes_in_camera  # noqa: E402
-from amb_harness.robot_description import load_robot_description  # noqa: E402
+from amb_harness.metrics.kinematics import angle_deg  # noqa: E402
+from amb_harness.metrics.true_axes import line_distance, true_axes_in_camera  # noqa: E402
 from amb_harness.runs.chain import run_chain  # noqa: E402
+from amb_harness.support.model_file import load_model  # noqa: E402
+from amb_harness.support.robot_description import load_robot_description  # noqa: E402
 
 UR5 = Path(__file__).resolve().parents[3] / "robots" / "ur5" / "ur5.toml"
 MAX_AXIS_POSITION_MM = 2.0    # amb eval chain's targets

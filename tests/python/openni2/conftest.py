@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from amb_harness.evals.openni import find_tools
+from amb_harness.runs.openni import find_tools
 
 WIDTH, HEIGHT = 640, 480
 

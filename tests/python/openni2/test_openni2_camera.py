@@ -1,4 +1,4 @@
-"""The Kinect path through OpenNI2 (issue 7): the project's fixture driver, OpenNI2Camera, and .oni record
+"""The Kinect path through OpenNI2: the project's fixture driver, OpenNI2Camera, and .oni record
 and replay through OpenNI2's own file driver, each compared with the fixture pixel for pixel.
 
 Every run goes through with_fixture_driver.sh, so OpenNI2 loads the built driver from a private mount
@@ -7,7 +7,7 @@ namespace and the system's OpenNI.ini is left alone.
 import numpy as np
 import pytest
 
-from amb_harness.evals.openni import crc_of, fixture_uri, matches_fixture, probe, record
+from amb_harness.runs.openni import crc_of, fixture_uri, matches_fixture, probe, record
 
 
 def dumped(folder, i):

@@ -1,4 +1,4 @@
-"""A behaviour through the camera paths (issue 7): LocateHandWithWave recorded on the simulated robot, then
+"""A behaviour through the camera paths: LocateHandWithWave recorded on the simulated robot, then
 replayed on the same frames through the harness's fixture reader and through OpenNI2 (the project's fixture
 driver and OpenNI2Camera): the same hand box, the same NCC maps, the same decisions."""
 import json
@@ -9,10 +9,12 @@ pytest.importorskip("mujoco")
 amb_core = pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
 
 from amb_harness.evals.openni import WAVE_SCENE_SEED  # noqa: E402
-from amb_harness.hand_scenes import make_scene  # noqa: E402
-from amb_harness.robot_description import load_robot_description  # noqa: E402
-from amb_harness.wave_replay import (CALLS_FILE, compare_locations, location_json, record_wave_search,  # noqa: E402
-                                     replay_wave_search, run_openni2_replay)
+from amb_harness.runs.wave_replay import (  # noqa: E402
+    CALLS_FILE, compare_locations, location_json, record_wave_search, replay_wave_search, run_openni2_replay
+)
+from amb_harness.sim.hand_scenes import make_scene  # noqa: E402
+from amb_harness.support.robot_description import load_robot_description  # noqa: E402
+
 
 @pytest.fixture(scope="module")
 def recorded(tmp_path_factory):

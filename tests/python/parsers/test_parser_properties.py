@@ -9,14 +9,15 @@ import types
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from amb_harness.commands.register import read_cloud
 from amb_harness.fixtures.loader import FixtureError, load_fixture
 from amb_harness.fixtures.writer import FixtureWriter
-from amb_harness.kinematics.model_file import ModelFileError, load_model
-from amb_harness.paths import ROBOTS, ROOT
-from amb_harness.robot_description import RobotDescriptionError, load_robot_description
+from amb_harness.support.model_file import ModelFileError, load_model
+from amb_harness.support.paths import ROBOTS, ROOT
+from amb_harness.support.robot_description import RobotDescriptionError, load_robot_description
 
 REGRESSIONS = ROOT / "fuzz" / "regressions"
 # The same examples every run (a gating test); `amb fuzz` is where new inputs are searched for.
@@ -123,7 +124,7 @@ def fixture_files(tmp_path_factory):
     target = tmp_path_factory.mktemp("fixture") / "tiny"
     writer = FixtureWriter(target, ["wrist"])
     writer.add_joint_sample(0.0, [0.0], [0.0])
-    frame = types.SimpleNamespace(depth_mm=np.full((3, 4), 700, np.uint16), rgb=np.zeros((3, 4, 3), np.uint8), time=0.0)
+    frame = types.SimpleNamespace(depth_mm=np.full((3, 4), 700, np.uint16), rgb=np.zeros((3, 4, 3), np.uint8), time_s=0.0)
     truth = types.SimpleNamespace(T_cam_hand=np.eye(4), hand_mask=np.zeros((3, 4), bool), joints_true=[0.0],
                                   joints_measured=[0.0])
     writer.add_frame(frame, truth)

@@ -48,7 +48,7 @@ def test_point_to_plane_icp_aligns_the_stanford_bunny(shared_data):
     source, _ = amb_core.read_point_cloud_ply(str(folder / "bun045.ply"))
     truth = np.linalg.inv(poses["bun000.ply"]) @ poses["bun045.ply"]
     start = bunny.perturbation(np.random.default_rng(1)) @ truth
-    T, _, last = bunny.register(amb_core, source, target, start, "point-to-plane")
+    T, _, last = bunny.register(source, target, start, "point-to-plane")
     rotation_deg, translation_mm = bunny.errors(T, truth)
     assert bunny.errors(start, truth)[0] == pytest.approx(5.0, abs=1e-6)
     assert rotation_deg < 0.5 and translation_mm < 1.0

@@ -1,8 +1,8 @@
 """Fixtures of the simulated-world tests: the BERT description and worlds that are always closed."""
 import pytest
 
-from amb_harness.robot_description import load_robot_description
 from amb_harness.sim import SimWorld
+from amb_harness.support.robot_description import load_robot_description
 
 
 @pytest.fixture(scope="session")

@@ -20,7 +20,7 @@ def test_the_same_seed_gives_identical_frames(make_world):
     first = run(make_world(seed=7, scene=BUSY))
     second = run(make_world(seed=7, scene=BUSY))
     for (frame, mask), (again, mask_again) in zip(first, second):
-        assert frame.time == again.time and frame.index == again.index
+        assert frame.time_s == again.time_s and frame.index == again.index
         np.testing.assert_array_equal(frame.depth_mm, again.depth_mm)
         np.testing.assert_array_equal(frame.rgb, again.rgb)
         np.testing.assert_array_equal(mask, mask_again)

@@ -7,6 +7,7 @@ from amb_harness.sim import SimWorld
 from amb_harness.sim.flat_wall import flat_wall_world, wall_depths_m
 from amb_harness.sim.kinect import COLOUR_SIGMA, EDGE_DROPOUT_PROBABILITY, axial_sigma_m
 
+
 @pytest.fixture
 def wall_at(description):
     """wall_at(distance) -> a world looking square on at a bare wall that far from the camera, closed after."""

@@ -5,9 +5,10 @@ import math
 
 import pytest
 
-from amb_harness.paths import ROBOTS
-from amb_harness.robot_description import (PRISMATIC, RobotDescriptionError, exploratory_limits,
-                                           load_robot_description)
+from amb_harness.support.paths import ROBOTS
+from amb_harness.support.robot_description import (
+    PRISMATIC, RobotDescriptionError, exploratory_limits, load_robot_description
+)
 
 RAIL = ROBOTS / "bert_rail"
 

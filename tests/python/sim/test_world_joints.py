@@ -4,8 +4,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from amb_harness.robot_description import exploratory_limits
 from amb_harness.sim import JointLimitError
+from amb_harness.support.robot_description import exploratory_limits
 
 
 def test_encoders_read_the_true_angle_less_the_hidden_offset(make_world, description):

@@ -33,7 +33,12 @@ inline Matrix4 rigid_inverse(const Matrix4 &t) {
     return inverse;
 }
 
-// The rigid transform of a twist (omega, v): rotation exp([omega]x) (Rodrigues) and translation v.
+// Eq. 4.11 (Rodrigues' formula): exp([omega]x), the rotation by |omega| about omega / |omega|, written
+// R = I + [s]x sin(theta) + [s]x^2 (1 - cos(theta)) for theta = |omega|, s = omega / theta; the identity for
+// omega = 0. The one implementation: every module turns a rotation vector into a matrix here.
+Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d &omega);
+
+// The rigid transform of a twist (omega, v): rotation exp([omega]x) and translation v.
 Matrix4 transform_from_rotation_vector(const Eigen::Vector3d &omega, const Eigen::Vector3d &translation);
 
 // Rotation angle of a rigid transform, in [0, pi].

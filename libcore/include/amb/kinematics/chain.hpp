@@ -50,7 +50,7 @@ private:
     // hand's pose; readings already checked.
     Mat4 propagate(const double *readings);
     // One damped-least-squares step from the readings at pose (just propagated), in place.
-    void take_step(const Mat4 &pose, const Vec6 &error, const double *lower, const double *upper,
+    void take_step(const Mat4 &pose, const Vector6 &error, const double *lower, const double *upper,
                    const amb_ik_options &options, double *readings);
     int check_ik_request(const Mat4 &target, const double *lower, const double *upper, const amb_ik_options &o,
                          const double *readings);

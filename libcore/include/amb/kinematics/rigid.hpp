@@ -18,9 +18,7 @@ namespace amb::kin {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using Mat4 = Eigen::Matrix4d;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-constexpr double kPi = 3.14159265358979323846;
 
 // How far from unit a direction, and from orthonormal a rotation, the API accepts.
 constexpr double kUnitTolerance = 1e-6;
@@ -32,11 +30,8 @@ inline Mat3 skew(const Vec3 &s) {
     return m;
 }
 
-// Eq. 4.11: Rodrigues' formula, R = I + [s]x sin(theta) + [s]x^2 (1 - cos(theta)), s unit.
-inline Mat3 rotation_about(const Vec3 &s, double theta) {
-    const Mat3 k = skew(s);
-    return Mat3::Identity() + k * std::sin(theta) + k * k * (1.0 - std::cos(theta));
-}
+// Eq. 4.11: the rotation by theta about the unit direction s (amb::rotation_from_vector).
+inline Mat3 rotation_about(const Vec3 &s, double theta) { return rotation_from_vector(s * theta); }
 
 using amb::rigid_inverse;
 using amb::transform_from_row_major;

@@ -16,14 +16,13 @@
 
 #include "amb/host/camera.hpp"
 #include "amb/host/robot.hpp"
-#include "amb/host/robot_config.hpp"
+#include "config/robot_config.hpp"
 
 namespace amb::test {
 
 constexpr int kWidth = 320, kHeight = 240;
 constexpr double kRate = 30.0;
 constexpr std::size_t kJoints = 5, kWrist = 4;
-constexpr double kPi = 3.14159265358979323846;
 
 // A grey texture smoothed over a few pixels, sampled bilinearly at real positions.
 struct Texture {

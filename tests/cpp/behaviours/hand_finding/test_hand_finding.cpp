@@ -66,8 +66,8 @@ TEST(LocateHandWithWave, FindsTheHandInOneEpisode) {
 TEST(LocateHandWithWave, ADistractorAtOtherFrequenciesIsIgnored) {
     PlanarHandWorld world;
     world.distractor = [](const PlanarHandWorld &w) {
-        return std::array<double, 2>{230 + 8 * std::sin(2 * amb::test::kPi * 0.37 * w.time()),
-                                     150 + 6 * std::sin(2 * amb::test::kPi * 1.61 * w.time())};
+        return std::array<double, 2>{230 + 8 * std::sin(2 * M_PI * 0.37 * w.time()),
+                                     150 + 6 * std::sin(2 * M_PI * 1.61 * w.time())};
     };
     const HandLocation location = locate(world);
     ASSERT_EQ(location.outcome, HandLocationOutcome::found) << location.reason;
@@ -78,7 +78,7 @@ TEST(LocateHandWithWave, ADistractorAtTheWaveFrequencyIsResolvedByASecondEpisode
     PlanarHandWorld world;
     // A larger object that moves at exactly 1 Hz, the first wave's frequency, all the time.
     world.distractor = [](const PlanarHandWorld &w) {
-        const double s = std::sin(2 * amb::test::kPi * 1.0 * w.time() + 0.4);
+        const double s = std::sin(2 * M_PI * 1.0 * w.time() + 0.4);
         return std::array<double, 2>{230 + 7 * s, 160 - 5 * s};
     };
     const HandLocation location = locate(world);

@@ -11,7 +11,7 @@
 namespace {
 
 // exp(A) = sum_k A^k / k! for the 4x4 matrix of Eq. 6.13's generators, summed until the terms vanish.
-Eigen::Matrix4d series_exp(const amb::Twist &alpha) {
+Eigen::Matrix4d series_exp(const amb::Vector6 &alpha) {
     Eigen::Matrix4d a = Eigen::Matrix4d::Zero();
     a(0, 3) = alpha[0];
     a(1, 3) = alpha[1];
@@ -31,13 +31,13 @@ Eigen::Matrix4d series_exp(const amb::Twist &alpha) {
 }
 
 TEST(Se3Exp, MatchesThePowerSeriesOfTheGenerators) {
-    const amb::Twist cases[] = {
-        (amb::Twist() << 0.01, -0.02, 0.005, 0.0, 0.0, 0.0).finished(),
-        (amb::Twist() << 0.0, 0.0, 0.0, 0.3, -0.2, 0.1).finished(),
-        (amb::Twist() << 0.1, 0.2, -0.3, 1.2, 0.4, -2.0).finished(),
-        (amb::Twist() << 0.003, 0.001, 0.002, 1e-6, -2e-6, 3e-7).finished(),  // the small-angle series
+    const amb::Vector6 cases[] = {
+        (amb::Vector6() << 0.01, -0.02, 0.005, 0.0, 0.0, 0.0).finished(),
+        (amb::Vector6() << 0.0, 0.0, 0.0, 0.3, -0.2, 0.1).finished(),
+        (amb::Vector6() << 0.1, 0.2, -0.3, 1.2, 0.4, -2.0).finished(),
+        (amb::Vector6() << 0.003, 0.001, 0.002, 1e-6, -2e-6, 3e-7).finished(),  // the small-angle series
     };
-    for (const amb::Twist &alpha : cases) {
+    for (const amb::Vector6 &alpha : cases) {
         const Eigen::Matrix4d got = amb::se3_exp(alpha), want = series_exp(alpha);
         EXPECT_LT((got - want).cwiseAbs().maxCoeff(), 1e-12) << alpha.transpose();
     }
@@ -45,7 +45,7 @@ TEST(Se3Exp, MatchesThePowerSeriesOfTheGenerators) {
 
 TEST(Se3Exp, ARotationAloneIsRodrigues) {
     const Eigen::Vector3d axis = Eigen::Vector3d(1, -2, 0.5).normalized();
-    amb::Twist alpha = amb::Twist::Zero();
+    amb::Vector6 alpha = amb::Vector6::Zero();
     alpha.tail<3>() = 0.8 * axis;
     const Eigen::Matrix4d m = amb::se3_exp(alpha);
     EXPECT_LT(((m.topLeftCorner<3, 3>() - Eigen::AngleAxisd(0.8, axis).toRotationMatrix()).norm()), 1e-14);

@@ -14,7 +14,6 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 using amb::test::FlowInMemory;
 using amb::test::GreyImage;
@@ -160,9 +159,9 @@ TEST(BlockFlow, NoAllocationPerFrame) {
 struct RandomField {
     explicit RandomField(std::uint32_t seed) {
         std::mt19937 random(seed);
-        std::normal_distribution<double> frequency(0.0, 1.0 / (2 * kPi * 1.0));  // cycles per pixel
-        std::uniform_real_distribution<double> phase(0.0, 2 * kPi);
-        for (auto &w : waves) w = {2 * kPi * frequency(random), 2 * kPi * frequency(random), phase(random)};
+        std::normal_distribution<double> frequency(0.0, 1.0 / (2 * M_PI * 1.0));  // cycles per pixel
+        std::uniform_real_distribution<double> phase(0.0, 2 * M_PI);
+        for (auto &w : waves) w = {2 * M_PI * frequency(random), 2 * M_PI * frequency(random), phase(random)};
     }
     double operator()(double x, double y) const {
         double sum = 0;

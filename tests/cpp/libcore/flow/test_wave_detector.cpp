@@ -15,7 +15,6 @@
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kBlocksX = 20, kBlocksY = 15, kFrames = 150, kDelays = 30;
 constexpr double kRate = 30.0;
 
@@ -38,7 +37,7 @@ amb_wave_signal wave_signal(double frequency = 1.0) { return {frequency, 0.5, 3.
 // wave plays, with a phase lag, 0 before and after.
 double wave_velocity(double t, double frequency, double start, double cycles, double amplitude, double lag) {
     const double s = t - start - lag;
-    return (s >= 0 && s <= cycles / frequency) ? amplitude * std::cos(2 * kPi * frequency * s) : 0.0;
+    return (s >= 0 && s <= cycles / frequency) ? amplitude * std::cos(2 * M_PI * frequency * s) : 0.0;
 }
 
 struct Scene {
@@ -62,8 +61,8 @@ void record(amb_wave *wave, const Scene &scene, std::uint32_t seed) {
             motions[b].dy -= float(wave_velocity(t, 1.0, 0.5, 3.0, 0.8, 0.1));
         }
         for (int b : scene.distractor) {
-            motions[b].dx += float(2.0 * std::sin(2 * kPi * scene.distractor_frequency * t));
-            motions[b].dy += float(2.0 * std::sin(2 * kPi * scene.distractor_frequency * t + 1.0));
+            motions[b].dx += float(2.0 * std::sin(2 * M_PI * scene.distractor_frequency * t));
+            motions[b].dy += float(2.0 * std::sin(2 * M_PI * scene.distractor_frequency * t + 1.0));
         }
         ASSERT_EQ(amb_wave_add_motion(wave, motions.data(), int(motions.size()), t), AMB_OK);
     }
@@ -169,7 +168,7 @@ TEST(WaveDetector, TheCorrelationCurveIsEquation4_5AgainstEachDelayedSine) {
         std::vector<double> delayed;
         for (double t : times) {
             const double s = t - 0.5;
-            delayed.push_back(s >= 0 && s <= 3.0 ? std::sin(2 * kPi * (s - k / (1.0 * kDelays))) : 0.0);
+            delayed.push_back(s >= 0 && s <= 3.0 ? std::sin(2 * M_PI * (s - k / (1.0 * kDelays))) : 0.0);
         }
         const double expected = reference_ncc(delayed, series_x);
         EXPECT_NEAR(curve_x[k], expected, 1e-4) << "delay " << k;
@@ -238,7 +237,7 @@ TEST(WaveDetector, ARunningMeanLiftsAWeakWaveOutOfMatchingNoise) {
             std::vector<double> delayed;
             for (double t : times) {
                 const double s = t - 0.5;
-                delayed.push_back(s >= 0 && s <= 3.0 ? std::sin(2 * kPi * (s - k / (1.0 * kDelays))) : 0.0);
+                delayed.push_back(s >= 0 && s <= 3.0 ? std::sin(2 * M_PI * (s - k / (1.0 * kDelays))) : 0.0);
             }
             EXPECT_NEAR(curve_x[k], reference_ncc(delayed, mean_x), 1e-4) << "smoothing " << smoothing << " delay " << k;
         }

@@ -1,7 +1,0 @@
-"""The flat-pack box scene of Ch. 6 (Fig. 6.1) in MuJoCo: boxes of rigid faces joined by hinges, a suction
-gripper that holds them, a pusher with a noisy force sensor that bends them, and two calibrated cameras."""
-from amb_harness.box_sim.designs import BoxDesign, Line, box_a, box_b, designs, random_box
-from amb_harness.box_sim.test_motion import TestMotion
-from amb_harness.box_sim.world import KINECT_COLOUR, BoxWorld
-
-__all__ = ["BoxDesign", "BoxWorld", "KINECT_COLOUR", "Line", "TestMotion", "box_a", "box_b", "designs", "random_box"]
