@@ -12,10 +12,14 @@ import statistics
 import subprocess
 import time
 
+import can
+import canopen  # the peer, pinned in setup/requirements.txt
+
 from amb_harness.runs.canopen_peer import SocketPairBus, epos_object_dictionary
 from amb_harness.support.paths import BUILD
 
 DESCRIPTION = "CANopen master cycle, 9 EPOS nodes at 100 Hz: CPU time, bus load, allocations vs python-canopen"
+
 
 def ours(runs, cycles):
     program = BUILD / "tests" / "cpp" / "firmware_host" / "bench_canopen_cycle"
@@ -25,8 +29,6 @@ def ours(runs, cycles):
 
 def python_canopen_cycle_us(runs, cycles, nodes=9):
     """CPU time of one python-canopen master cycle: SYNC, RPDO1 to each node, the nodes' TPDO1 decoded."""
-    import can
-    import canopen  # the peer, pinned in setup/requirements.txt (the interop tests need it too)
     master_end, node_end = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
     bus = SocketPairBus(master_end)
     network = canopen.Network(bus)
@@ -81,7 +83,6 @@ def measure(options):
         "allocations_per_cycle": mine["allocations_per_cycle"],
         "speedup_vs_python_canopen": peer_us / mine["cycle_us"],
     }
-    import canopen
     peers = {"python_canopen": {"cycle_us": peer_us, "version": canopen.__version__, "threads": 1,
                                 "settings": "Network over the socketpair bus, 9 RemoteNodes, SYNC + RPDO1 + TPDO1 decoding"}}
     return {"metrics": metrics, "peers": peers}

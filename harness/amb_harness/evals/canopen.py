@@ -16,6 +16,8 @@
 import tempfile
 from pathlib import Path
 
+import canopen  # the peer, pinned in setup/requirements.txt
+
 from amb_harness.metrics import canopen_services
 from amb_harness.metrics.canopen_capture import compare_with_wireshark, decode_with_amb_host, parse_wireshark
 from amb_harness.runs.canopen_peer import (
@@ -57,8 +59,6 @@ def service_decoding(canopen):
 
 
 def measure(options):
-    import canopen
-
     matched, differences = compare_with_wireshark(decode_with_amb_host(), parse_wireshark())
     drives = python_canopen_drives_simulated_epos(canopen)
     driven = our_master_drives_local_node(canopen)
