@@ -1,6 +1,6 @@
 // component.hpp: a libcore component's memory and handle for a Python object: firmware_host's
-// LibcoreComponent (the one owner of a component's memory), with its configuration checked by libcore first so
-// that a bad one raises CoreError with libcore's own status and reason.
+// LibcoreComponent (the one owner of a component's memory); a configuration libcore refuses raises CoreError
+// with libcore's own status and reason.
 #pragma once
 
 #include "amb/core.h"
@@ -14,9 +14,9 @@ struct OwnedComponent : amb::host::LibcoreComponent<Handle> {
     template <class Check, class Bytes, class Init>
     OwnedComponent(const Config &c, Check check_config, Bytes bytes_required, Init init, const char *what)
         : config(c) {
-        char why[AMB_ERROR_TEXT_BYTES];
-        check(check_config(&config, why, sizeof why), why);
-        raise(this->create(config, check_config, bytes_required, init, what));
+        const amb::host::Status created = this->create(config, check_config, bytes_required, init, what);
+        if (this->libcore_status != AMB_OK) check(this->libcore_status, created.message().c_str());
+        raise(created);
     }
     std::size_t bytes() const { return this->footprint.bytes; }
     Config config;

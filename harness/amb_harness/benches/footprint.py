@@ -30,9 +30,9 @@ from pathlib import Path
 import numpy as np
 
 from amb_harness.runs import box_workload, flow_workload, icp_workload
-from amb_harness.runs.devices import HOST, devices_available, run_chain_on_devices
+from amb_harness.runs.devices import devices_available, run_chain_on_devices
 from amb_harness.support.build import ensure_debian_packages
-from amb_harness.support.paths import BUILD, ROOT
+from amb_harness.support.paths import BUILD, ROOT, amb_host
 from amb_harness.support.robot_description import DEFAULT_ROBOT
 
 DESCRIPTION = "libcore's memory per component, code size per architecture, amb-host's peak RSS, instructions per frame"
@@ -43,7 +43,7 @@ ARENA_GOAL_BYTES = 32_000_000  # 32 MB read as 10^6 bytes each, the stricter of 
 
 def host_memory(robot_file):
     """amb-host config memory's report for the robot."""
-    run = subprocess.run([str(HOST), "config", "memory", str(robot_file), "--json"], capture_output=True, text=True)
+    run = subprocess.run([str(amb_host()), "config", "memory", str(robot_file), "--json"], capture_output=True, text=True)
     if run.returncode != 0:
         raise SystemExit(f"amb bench footprint: amb-host config memory failed: {run.stderr.strip()}")
     return json.loads(run.stdout)

@@ -1,13 +1,10 @@
 """Drawings of the hand model (Sec. 4.2.3): the surfels from several sides (Fig. 4.6), the phi_model x d_max study
 (Fig. 4.7) and tracking error histograms."""
-import json
-import sys
 
 import numpy as np
 from matplotlib.figure import Figure
 
 from amb_harness.drawing import DPI
-from amb_harness.support.paths import RESULTS
 
 VIEW_YAW_DEG = (-70.0, 0.0, 70.0, 180.0)  # turns of the viewer about the model's vertical (camera y) axis
 HISTOGRAM_BINS = 20
@@ -47,13 +44,8 @@ def draw_surfel_model(positions, normals, colours, radii, path):
     figure.savefig(path)
 
 
-def draw_parameter_study(path):
-    """Fig. 4.7 from the last hand_model eval; False (with a note) when there is none."""
-    result = RESULTS / "eval-hand_model.json"
-    if not result.exists():
-        print(f"figure 4.7 skipped: no {result}; run `./amb eval hand_model` first", file=sys.stderr)
-        return False
-    study = json.loads(result.read_text())["metrics"]["phi_model_x_d_max_rms_mm"]
+def draw_parameter_study(study, path):
+    """Fig. 4.7 from the hand_model eval's phi_model_x_d_max_rms_mm ({"phi<deg>_dmax<mm>mm": rms_mm})."""
     cells = {}
     for key, rms in study.items():  # keys read phi<degrees>_dmax<millimetres>mm
         phi, d_max = key[len("phi"):-len("mm")].split("_dmax")
@@ -75,7 +67,6 @@ def draw_parameter_study(path):
     axes.set_title("Fig. 4.7: phi_model x d_max, model RMS (mm)", fontsize=10)
     figure.tight_layout()
     figure.savefig(path)
-    return True
 
 
 def draw_error_histograms(errors, path):

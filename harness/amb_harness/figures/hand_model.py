@@ -9,6 +9,8 @@ error along the camera's x, y, z in mm and the rotation error about them in degr
 phi_model x d_max study with the RMS distance from the true hand mesh per cell, is read from the last
 `amb eval hand_model` (build/results/); without one it is skipped with a note.
 """
+import json
+import sys
 import tempfile
 from pathlib import Path
 
@@ -20,6 +22,7 @@ from amb_harness.runs.arm_motion import record_arm_motion
 from amb_harness.runs.chain import run_chain
 from amb_harness.support.behaviour_settings import behaviour_settings
 from amb_harness.support.core import amb_core
+from amb_harness.support.paths import RESULTS
 from amb_harness.support.robot_description import DEFAULT_ROBOT
 
 SEED = 0
@@ -45,9 +48,12 @@ def draw(out_dir):
     tracker = recorded["tracker"]
     written = [out_dir / "fig_4_6_hand_surfel_model.png"]
     draw_surfel_model(tracker.positions, tracker.normals, tracker.colours, tracker.radii, written[0])
-    study = out_dir / "fig_4_7_phi_model_x_d_max.png"
-    if draw_parameter_study(study):
-        written.append(study)
+    result = RESULTS / "eval-hand_model.json"
+    if result.exists():
+        written.append(out_dir / "fig_4_7_phi_model_x_d_max.png")
+        draw_parameter_study(json.loads(result.read_text())["metrics"]["phi_model_x_d_max_rms_mm"], written[-1])
+    else:
+        print(f"figure 4.7 skipped: no {result}; run `./amb eval hand_model` first", file=sys.stderr)
     move, poses = recorded["move"], recorded["poses"]
     errors = {f"arm move ({sum(p is not None for p in poses)} of {len(move)} frames)":
               tracking_errors(poses, [f.T_cam_hand for f in move], recorded["T_hand_model"],

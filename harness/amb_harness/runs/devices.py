@@ -34,15 +34,12 @@ from amb_harness.support.core import amb_core
 from amb_harness.support.paths import WITH_FIXTURE_DRIVER, amb_host, fixture_driver
 from amb_harness.support.robot_description import exploratory_limits, load_robot_description
 
-HOST = amb_host()
-DRIVER = fixture_driver()
-WITH_DRIVER = WITH_FIXTURE_DRIVER
 SILENT_HOST_S = 120.0   # real seconds without a clock request from a live host: it has hung
 
 
 def devices_available():
     """None when amb-host can run against the simulated devices here, else why not."""
-    for path in (HOST, DRIVER, WITH_DRIVER):
+    for path in (amb_host(), fixture_driver(), WITH_FIXTURE_DRIVER):
         if not path.exists():
             return f"{path} is missing (the build has no OpenNI2?)"
     return None
@@ -208,7 +205,7 @@ def run_chain_on_devices(robot_file, seed, distractors, folder, layers=(), setti
     with tempfile.TemporaryDirectory() as scratch, \
             SimWorld(description, seed=seed, scene=scene.scene, start_positions=scene.start_positions) as world:
         server = DeviceServer(world, description.path, scratch, can_interface)
-        command = [str(WITH_DRIVER), str(DRIVER), str(HOST), "run", "--robot", str(description.path), "--out",
+        command = [str(WITH_FIXTURE_DRIVER), str(fixture_driver()), str(amb_host()), "run", "--robot", str(description.path), "--out",
                    str(folder), *server.host_arguments(real_time)]
         if layers:
             command += ["--layers", ",".join(layers)]

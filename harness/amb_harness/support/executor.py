@@ -49,9 +49,11 @@ def on_local_processes(function, arguments, what):
 
 
 def on_cluster(address, function, arguments, what):
-    from distributed import Client
-    from distributed import as_completed as completed  # only a cluster run needs it
+    from distributed import Client  # only a cluster run needs it
+    from distributed import as_completed as completed
 
+    if not address.startswith(("tcp://", "tls://")):
+        raise SystemExit(f"amb: the Dask scheduler address {address!r} is not tcp://HOST:PORT or tls://HOST:PORT")
     try:
         client = Client(address, timeout=f"{CONNECT_TIMEOUT_S}s")
     except (OSError, TimeoutError) as why:

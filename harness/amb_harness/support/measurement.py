@@ -51,8 +51,6 @@ def run(kind, args):
         return 0
     module = load(kind, args.name)
     if args.cluster:
-        if not args.cluster.startswith(("tcp://", "tls://", "inproc://")):
-            raise SystemExit(f"amb {kind} --cluster: {args.cluster!r} is not a scheduler address (tcp://HOST:PORT)")
         os.environ["AMB_CLUSTER"] = args.cluster
     result = module.measure(args)
     record = {"name": args.name, "metrics": result["metrics"], "peers": result.get("peers", {}),

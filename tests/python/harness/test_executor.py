@@ -41,3 +41,9 @@ def test_an_unreachable_scheduler_is_a_one_line_error(monkeypatch):
     monkeypatch.setattr(executor, "CONNECT_TIMEOUT_S", 2)
     with pytest.raises(SystemExit, match="cannot reach the Dask scheduler at tcp://127.0.0.1:9"):
         executor.run_all(abs, [1], "test")
+
+
+def test_a_scheduler_address_that_is_not_one_is_a_one_line_error(monkeypatch):
+    monkeypatch.setenv("AMB_CLUSTER", "localhost:8786")
+    with pytest.raises(SystemExit, match="'localhost:8786' is not tcp://HOST:PORT"):
+        executor.run_all(abs, [1], "test")

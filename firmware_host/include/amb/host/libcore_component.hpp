@@ -29,19 +29,22 @@ struct LibcoreComponent {
     std::unique_ptr<void, FreeAligned> memory;
     Handle *handle = nullptr;
     ComponentMemory footprint;  // its bytes_required, once created
+    int libcore_status = AMB_OK;  // what libcore's config check or init returned when create() failed there
 
     // Checks config, sizes and initialises the component; `what` names it in the message of a failure.
     template <class Config, class Check, class Bytes, class Init>
     Status create(const Config &config, Check check_config, Bytes bytes_required, Init init, const char *what) {
         char why[AMB_ERROR_TEXT_BYTES];
-        if (check_config(&config, why, sizeof why) != AMB_OK)
+        libcore_status = check_config(&config, why, sizeof why);
+        if (libcore_status != AMB_OK)
             return Status::error(Status::Code::invalid_argument, std::string(what) + ": " + why);
         const std::size_t bytes = bytes_required(&config);
         memory.reset(std::aligned_alloc(AMB_ALIGNMENT, (bytes + AMB_ALIGNMENT - 1) / AMB_ALIGNMENT * AMB_ALIGNMENT));
         if (!memory) return Status::error(Status::Code::fault, std::string(what) + ": out of memory");
-        const int status = init(memory.get(), bytes, &config, &handle);
-        if (status != AMB_OK)
-            return Status::error(Status::Code::fault, std::string(what) + ": init failed: " + amb_status_name(status));
+        libcore_status = init(memory.get(), bytes, &config, &handle);
+        if (libcore_status != AMB_OK)
+            return Status::error(Status::Code::fault,
+                                 std::string(what) + ": init failed: " + amb_status_name(libcore_status));
         footprint = {what, bytes};
         return Status::ok();
     }
