@@ -4,7 +4,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <string>
+#include <tuple>
 
 #include "arrays.hpp"
 #include "kdtree_icp.hpp"
@@ -41,13 +43,21 @@ host::PointCloud cloud_in(const FloatArray &points, const ::py::object &normals,
 }
 
 ::py::dict register_clouds(const FloatArray &source, const FloatArray &target, const DoubleArray &T_init,
-                           const std::string &method, double max_distance_m, int max_iterations,
-                           const ::py::object &target_normals) {
+                           const std::string &method, const std::string &loss, const ::py::object &max_distance_m,
+                           const ::py::object &min_distance_m, int max_iterations, const ::py::object &target_normals) {
     host::KdTreeIcpOptions options;
     if (method == "point-to-plane") options.method = host::IcpMethod::point_to_plane;
     else if (method == "point-to-point") options.method = host::IcpMethod::point_to_point;
     else amb::py::invalid_argument("method must be 'point-to-plane' or 'point-to-point', not '" + method + "'");
-    options.max_distance_m = max_distance_m;
+    if (loss == "tukey") options.loss = host::RobustLoss::tukey;
+    else if (loss == "none") options.loss = host::RobustLoss::none;
+    else amb::py::invalid_argument("loss must be 'tukey' or 'none', not '" + loss + "'");
+    for (const auto &[value, gate, name] : {std::tuple{&max_distance_m, &options.max_distance_m, "max_distance_m"},
+                                            std::tuple{&min_distance_m, &options.min_distance_m, "min_distance_m"}}) {
+        if (value->is_none()) continue;
+        *gate = value->cast<double>();
+        if (!(*gate > 0) || !std::isfinite(*gate)) amb::py::invalid_argument(std::string(name) + " must be a positive number of metres or None");
+    }
     options.max_iterations = max_iterations;
     const auto init = transform_in(T_init, "T_init");
     host::KdTreeIcp icp(options);
@@ -67,6 +77,10 @@ host::PointCloud cloud_in(const FloatArray &points, const ::py::object &normals,
     out["inlier_fraction"] = result.inlier_fraction;
     out["iterations"] = result.iterations;
     out["converged"] = result.converged;
+    out["point_spacing_m"] = result.point_spacing_m;
+    out["gates_m"] = result.gates_m;
+    out["source_points_invalid"] = result.source_points_invalid;
+    out["target_points_invalid"] = icp.target_points_invalid();
     return out;
 }
 
@@ -74,9 +88,11 @@ host::PointCloud cloud_in(const FloatArray &points, const ::py::object &normals,
 
 void bind_registration(::py::module_ &m) {
     m.def("register_clouds", &register_clouds, ::py::arg("source"), ::py::arg("target"), ::py::arg("T_init"),
-          ::py::arg("method") = "point-to-plane", ::py::arg("max_distance_m") = 0.01, ::py::arg("max_iterations") = 60,
-          ::py::arg("target_normals") = ::py::none(),
-          "kd-tree ICP (Eq. 5.2 or point-to-plane): the transform mapping source points into the target's frame");
+          ::py::arg("method") = "point-to-plane", ::py::arg("loss") = "tukey", ::py::arg("max_distance_m") = ::py::none(),
+          ::py::arg("min_distance_m") = ::py::none(), ::py::arg("max_iterations") = 60, ::py::arg("target_normals") = ::py::none(),
+          "kd-tree ICP (Eq. 5.2 or point-to-plane) over gates halving from max_distance_m to min_distance_m (None: 32 and 2 "
+          "times the target's point spacing), Tukey-weighted unless loss='none': the transform mapping source points into "
+          "the target's frame");
     m.def("read_point_cloud_ply", [](const std::string &path) {
         host::PointCloud cloud;
         raise(host::read_point_cloud_ply(path, cloud));

@@ -37,7 +37,7 @@ TRACKING_TOLERANCE = 1e-3
 
 def import_nlopt():
     """nlopt (pinned), installed into build/peers/nlopt the first time the bench needs it."""
-    folder = str(install_peer(NLOPT_REQUIREMENT, "nlopt", "box"))
+    folder = str(install_peer(NLOPT_REQUIREMENT, "nlopt", "bench box"))
     if folder not in sys.path:
         sys.path.append(folder)  # after .venv, so the project's numpy is the one imported
     return importlib.import_module("nlopt")

@@ -29,7 +29,6 @@ allocations_per_frame is counted inside HandTracker::track with colour (and allo
 HandTracker::merge) by a C++ program that replaces malloc (tests/cpp/behaviours/hand_tracker_allocations.cpp).
 """
 import importlib
-import os
 import sys
 import tempfile
 import time
@@ -41,30 +40,18 @@ from amb_harness.runs.icp_workload import (
     ARENA_SURFELS, MODEL_SURFELS, Ours, allocations, chain_model_and_arm_motion, cut_model
 )
 from amb_harness.support.core import amb_core
-from amb_harness.support.peers import install_peer
+from amb_harness.support.peers import import_open3d, install_peer
 from amb_harness.support.robot_description import DEFAULT_ROBOT, load_robot_description
 from amb_harness.support.rotations import rotation_angle_deg
 
 DESCRIPTION = "hand tracking ms/frame (640x480, 20k surfels) against Open3D point-to-plane ICP and OpenCV ICP odometry"
 
-OPEN3D_REQUIREMENT = "open3d-cpu==0.20.0"
 OPENCV_REQUIREMENT = "opencv-contrib-python-headless==4.14.0.94"
 REPETITIONS = 7
 
 
-def import_open3d():
-    # One thread: Open3D runs its loops through OpenMP, which reads this when it starts.
-    os.environ["OMP_NUM_THREADS"] = "1"
-    folder = str(install_peer(OPEN3D_REQUIREMENT, "open3d", "icp", with_dependencies=True))
-    if folder not in sys.path:
-        sys.path.append(folder)  # after .venv, so the project's numpy is the one imported
-    open3d = importlib.import_module("open3d")
-    open3d.utility.set_verbosity_level(open3d.utility.VerbosityLevel.Error)
-    return open3d
-
-
 def import_opencv_contrib():
-    folder = str(install_peer(OPENCV_REQUIREMENT, "opencv-contrib", "icp"))
+    folder = str(install_peer(OPENCV_REQUIREMENT, "opencv-contrib", "bench icp"))
     if "cv2" in sys.modules and not sys.modules["cv2"].__file__.startswith(folder):
         raise RuntimeError("amb bench icp: another cv2 was imported first; run the bench in its own process")
     if folder not in sys.path:
@@ -178,7 +165,7 @@ def sequence_drift(track, start, truths, centroid):
 def measure(options):
     robot_file = str(options.robot or DEFAULT_ROBOT)
     camera = load_robot_description(robot_file).camera
-    open3d, cv2 = import_open3d(), import_opencv_contrib()
+    open3d, cv2 = import_open3d("bench icp"), import_opencv_contrib()
     with tempfile.TemporaryDirectory() as scratch:
         models = Path(scratch) / "models"
         tracker, frames, truths = chain_model_and_arm_motion(robot_file, options.seed, models)

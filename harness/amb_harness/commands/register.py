@@ -3,8 +3,11 @@
 SOURCE and TARGET are point clouds (PLY, ASCII or binary; PCD v0.5/v0.7, ascii or binary) or a pair of
 depth PNGs (16-bit, with --intrinsics fx,fy,cx,cy and --depth-scale depth units per metre, e.g. 5000 for
 TUM RGB-D), back-projected into clouds. Registration is firmware_host's kd-tree ICP (FLANN for the
-neighbours, libcore's solvers for the steps): point-to-plane (the target's normals are used when the file
-has them, estimated from neighbours otherwise) or Eq. 5.2's point-to-point. --init takes 16 numbers,
+neighbours, libcore's solvers for the steps; registration/kdtree_icp.hpp): point-to-plane (the target's
+normals are used when the file has them, estimated from neighbours otherwise) or Eq. 5.2's point-to-point.
+Its defaults come from the clouds: gates halving from 32 to 2 times the target's point spacing, each stage
+iterated to convergence, with Tukey weights on how far apart each pair is; --max-distance and
+--min-distance replace the first and last gate. Points that are not finite are dropped and counted. --init takes 16 numbers,
 row-major; --json ends the output with {"name": "register", "metrics": {...}}.
 """
 import json
@@ -38,9 +41,14 @@ def add_arguments(parser):
     parser.add_argument("target")
     parser.add_argument("--init", help="16 comma-separated numbers, the row-major 4x4 start transform")
     parser.add_argument("--method", choices=("point-to-plane", "point-to-point"), default="point-to-plane")
-    parser.add_argument("--max-distance", type=positive_number, default=0.05,
-                        help="metres; pairs farther apart are outliers")
-    parser.add_argument("--max-iterations", type=at_least_one, default=60)
+    parser.add_argument("--loss", choices=("tukey", "none"), default="tukey",
+                        help="weights of the pairs: Tukey's biweight of how far apart they are, at each stage's gate, or none")
+    parser.add_argument("--max-distance", type=positive_number,
+                        help="metres, the first (coarsest) gate: pairs farther apart are outliers "
+                             "(default 32 times the target's point spacing)")
+    parser.add_argument("--min-distance", type=positive_number,
+                        help="metres, the last (finest) gate (default 2 times the target's point spacing)")
+    parser.add_argument("--max-iterations", type=at_least_one, default=60, help="per gate (default 60)")
     parser.add_argument("--intrinsics", help="fx,fy,cx,cy of depth PNGs")
     parser.add_argument("--depth-scale", type=positive_number,
                         help="depth PNG units per metre (e.g. 1000 for mm, 5000 for TUM)")
@@ -50,7 +58,7 @@ def add_arguments(parser):
 def read_pcd(path):
     """(points, normals or None) of a PCD file (ascii or binary)."""
     raw = path.read_bytes()
-    header, fields = {}, []
+    header = {}
     offset = 0
     while True:
         end = raw.index(b"\n", offset)
@@ -141,20 +149,28 @@ def run(args):
     if args.init:
         init = np.array(numbers(args.init, 16, "--init")).reshape(4, 4)
     try:
-        result = amb_core.register_clouds(source, target, init, method=args.method, max_distance_m=args.max_distance,
+        result = amb_core.register_clouds(source, target, init, method=args.method, loss=args.loss,
+                                          max_distance_m=args.max_distance, min_distance_m=args.min_distance,
                                           max_iterations=args.max_iterations, target_normals=target_normals)
     except (ValueError, RuntimeError) as error:
         raise SystemExit(f"amb register: {error}")
     metrics = {"transform": result["transform"].tolist(), "residual": result["residual"],
                "inlier_fraction": result["inlier_fraction"], "iterations": result["iterations"],
-               "converged": result["converged"]}
+               "converged": result["converged"], "point_spacing_m": result["point_spacing_m"],
+               "gates_m": result["gates_m"], "source_points_invalid": result["source_points_invalid"],
+               "target_points_invalid": result["target_points_invalid"]}
     for row in result["transform"]:
         print("  " + " ".join(f"{value: .6f}" for value in row))
     print(f"  residual {result['residual']:.6g} m, inliers {result['inlier_fraction']:.3f}, "
-          f"{result['iterations']} iterations", file=sys.stdout)
+          f"{result['iterations']} iterations over gates of "
+          f"{', '.join(f'{1000 * g:.3g}' for g in result['gates_m'])} mm", file=sys.stdout)
+    dropped = result["source_points_invalid"] + result["target_points_invalid"]
+    if dropped:
+        print(f"  {result['source_points_invalid']} source and {result['target_points_invalid']} target points "
+              "were not finite and were left out", file=sys.stdout)
     if args.json:
         print(json.dumps({"name": "register", "metrics": metrics}))
     if not result["converged"]:
-        print(f"amb register: did not converge within {args.max_iterations} iterations", file=sys.stderr)
+        print(f"amb register: the last gate did not converge within {args.max_iterations} iterations", file=sys.stderr)
         return 1
     return 0

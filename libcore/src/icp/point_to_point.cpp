@@ -6,8 +6,8 @@
 namespace amb {
 
 bool PointToPointSystem::solve(Matrix4 &step) const {
-    if (pairs_ < 3) return false;
-    const double n = pairs_;
+    if (pairs_ < 3 || !(weight_sum_ > 0.0)) return false;
+    const double n = weight_sum_;
     const Eigen::Vector3d s_mean = source_sum_ / n, d_mean = target_sum_ / n;
     const Eigen::Matrix3d h = cross_sum_ - n * s_mean * d_mean.transpose();
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -49,27 +50,24 @@ double rotation_error_deg(const Eigen::Matrix4d &a, const Eigen::Isometry3d &b) 
     return Eigen::AngleAxisd(Eigen::Matrix3d(a.topLeftCorner<3, 3>().transpose() * b.linear())).angle() * 180 / M_PI;
 }
 
-TEST(KdTreeIcp, RecoversAKnownMotionBetweenTwoViewsOfASurface) {
-    // Two views 30 degrees apart sample the surface differently and overlap in part.
+TEST(KdTreeIcp, RecoversAKnownMotionBetweenTwoViewsOfASurfaceWithItsDefaults) {
+    // Two views 30 degrees apart sample the surface differently and overlap in part: where they do not,
+    // near pairs are wrong, which the coarse-to-fine gates and the weights are for.
     const PointCloud target = surface_seen_from(amb::test::pose({1, 0, 0}, 0.3, {0, 0, 0.7}));
     const PointCloud view = surface_seen_from(amb::test::pose({0.2, 1, 0}, 0.5, {0, 0, 0.7}));
     const Eigen::Isometry3d truth = amb::test::pose({0.3, 0.2, 1}, 0.4, {0.05, -0.02, 0.03});
     const PointCloud source = moved(view, truth.inverse());  // truth maps source into the target frame
     const Eigen::Isometry3d start = truth * amb::test::pose({1, -1, 0.5}, 3 * M_PI / 180, {0.004, 0.003, -0.002});
     for (IcpMethod method : {IcpMethod::point_to_plane, IcpMethod::point_to_point}) {
-        // Where the views do not overlap, near pairs are wrong: a 1 cm gate, then 2 mm from where it ends.
+        KdTreeIcpOptions options;
+        options.method = method;
+        // Point-to-point pairs points, not surfaces, and slides along them slowly: it is given more
+        // iterations, and gates from 1 cm to 2 mm, below its defaults' last (2 spacings, 2.7 mm here).
+        if (method == IcpMethod::point_to_point) options.max_iterations = 200, options.max_distance_m = 0.01, options.min_distance_m = 0.002, options.loss = amb::host::RobustLoss::none;
+        KdTreeIcp icp(options);
+        ASSERT_TRUE(icp.set_target(target)) << "method " << int(method);
         RegistrationResult result;
-        Eigen::Matrix4d at = start.matrix();
-        for (double gate : {0.01, 0.002}) {
-            KdTreeIcpOptions options;
-            options.method = method;
-            options.max_distance_m = gate;
-            options.max_iterations = 200;
-            KdTreeIcp icp(options);
-            ASSERT_TRUE(icp.set_target(target)) << "method " << int(method);
-            ASSERT_TRUE(icp.align(source, at, result));
-            at = result.T_target_source;
-        }
+        ASSERT_TRUE(icp.align(source, start.matrix(), result));
         EXPECT_TRUE(result.converged);
         EXPECT_GT(result.inlier_fraction, 0.5);
         const bool plane = method == IcpMethod::point_to_plane;
@@ -77,6 +75,104 @@ TEST(KdTreeIcp, RecoversAKnownMotionBetweenTwoViewsOfASurface) {
         // Point-to-point pairs points, not surfaces: it is biased by the samples' spacing (about 2.6 mm here).
         EXPECT_LT((result.T_target_source.topRightCorner<3, 1>() - truth.translation()).norm(), plane ? 1e-4 : 1e-3);
     }
+}
+
+PointCloud grid_plane(float spacing_m, int side) {
+    PointCloud plane;
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j) plane.points.insert(plane.points.end(), {spacing_m * i, spacing_m * j, 0.5f});
+    return plane;
+}
+
+TEST(KdTreeIcp, GatesHalveFromTheTargetsOwnPointSpacingOrFromTheGatesGiven) {
+    // A plane leaves point-to-plane's motion along it free, so point-to-point registers these.
+    const PointCloud target = grid_plane(0.005f, 40);
+    RegistrationResult result;
+    KdTreeIcpOptions options;
+    options.method = IcpMethod::point_to_point;
+    KdTreeIcp icp(options);
+    ASSERT_TRUE(icp.set_target(target));
+    EXPECT_NEAR(icp.target_point_spacing_m(), 0.005, 1e-6);
+    ASSERT_TRUE(icp.align(target, Eigen::Matrix4d::Identity(), result));
+    ASSERT_EQ(result.gates_m.size(), 5u);  // 32, 16, 8, 4 and 2 spacings
+    for (std::size_t k = 0; k < 5; ++k) EXPECT_NEAR(result.gates_m[k], 0.16 / double(1 << k), 1e-6);
+    KdTreeIcpOptions given = options;
+    given.max_distance_m = 0.1;
+    given.min_distance_m = 0.03;
+    KdTreeIcp between(given);
+    ASSERT_TRUE(between.set_target(target));
+    ASSERT_TRUE(between.align(target, Eigen::Matrix4d::Identity(), result));
+    EXPECT_EQ(result.gates_m, (std::vector<double>{0.1, 0.05, 0.03}));
+}
+
+TEST(KdTreeIcp, PointsThatAreNotFiniteAreLeftOutAndCounted) {
+    PointCloud target = grid_plane(0.005f, 40), source = moved(target, amb::test::pose({0, 0, 1}, 0.0, {0, 0, 0.002}));
+    const float nan = std::nanf("");
+    target.points[3 * 7] = nan;
+    target.points[3 * 9 + 2] = HUGE_VALF;
+    for (std::size_t i = 0; i < source.size(); i += 10) source.points[3 * i + 1] = nan;
+    KdTreeIcpOptions options;
+    options.method = IcpMethod::point_to_point;  // a plane leaves point-to-plane's motion along it free
+    KdTreeIcp icp(options);
+    ASSERT_TRUE(icp.set_target(target));
+    EXPECT_EQ(icp.target_points_invalid(), 2u);
+    RegistrationResult result;
+    ASSERT_TRUE(icp.align(source, Eigen::Matrix4d::Identity(), result));
+    EXPECT_EQ(result.source_points_invalid, 160u);
+    EXPECT_EQ(result.source_points_used, 1440u);
+    EXPECT_NEAR(result.T_target_source(2, 3), -0.002, 1e-6);
+    EXPECT_TRUE(result.T_target_source.allFinite());
+}
+
+TEST(KdTreeIcp, TukeyWeightsHoldWhereAQuarterOfTheSourceIsALayerJustOffTheSurface) {
+    // The source is the target's view moved, plus a quarter as many points again lying 1.2 to 1.8 point
+    // spacings off the surface along its normal (a sleeve or a strap over the object): inside the last
+    // gate (2 spacings), so only the weights can keep them from pulling the estimate off the surface.
+    const PointCloud target = surface_seen_from(amb::test::pose({1, 0, 0}, 0.3, {0, 0, 0.7}));
+    KdTreeIcp normals(KdTreeIcpOptions{});
+    ASSERT_TRUE(normals.set_target(target));
+    const double spacing = normals.target_point_spacing_m();
+    const Eigen::Vector3d towards_camera = Eigen::Vector3d(0, 0, -0.7);
+    PointCloud layered = target;
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> offset(1.2 * spacing, 1.8 * spacing);
+    for (std::size_t i = 0; i < target.size(); i += 4) {
+        const Eigen::Vector3f p = Eigen::Map<const Eigen::Vector3f>(&target.points[3 * i]);
+        Eigen::Vector3f n = Eigen::Map<const Eigen::Vector3f>(&normals.target_normals()[3 * i]);
+        if (n.cast<double>().dot(towards_camera - p.cast<double>()) < 0) n = -n;  // the side the camera saw
+        const Eigen::Vector3f q = p + float(offset(random)) * n;
+        layered.points.insert(layered.points.end(), {q.x(), q.y(), q.z()});
+    }
+    const Eigen::Isometry3d truth = amb::test::pose({0.3, 0.2, 1}, 0.1, {0.01, -0.005, 0.004});
+    const PointCloud source = moved(layered, truth.inverse());
+    double error_mm[2];
+    for (const auto loss : {amb::host::RobustLoss::tukey, amb::host::RobustLoss::none}) {
+        KdTreeIcpOptions options;
+        options.loss = loss;
+        KdTreeIcp icp(options);
+        ASSERT_TRUE(icp.set_target(target));
+        RegistrationResult result;
+        ASSERT_TRUE(icp.align(source, Eigen::Matrix4d::Identity(), result));
+        error_mm[int(loss)] = 1000 * (result.T_target_source.topRightCorner<3, 1>() - truth.translation()).norm();
+    }
+    const double tukey = error_mm[int(amb::host::RobustLoss::tukey)], plain = error_mm[int(amb::host::RobustLoss::none)];
+    EXPECT_LT(tukey, 0.25 * 1000 * spacing) << "plain least squares: " << plain << " mm";
+    EXPECT_LT(tukey, plain / 2) << "the weights are what holds it";
+}
+
+TEST(KdTreeIcp, OptionsOutOfRangeAreRefused) {
+    const PointCloud target = grid_plane(0.005f, 10);
+    for (const auto change : std::initializer_list<void (*)(KdTreeIcpOptions &)>{
+             [](KdTreeIcpOptions &o) { o.max_distance_m = -1; }, [](KdTreeIcpOptions &o) { o.fine_gate_spacings = 0; },
+             [](KdTreeIcpOptions &o) { o.max_iterations = 0; }, [](KdTreeIcpOptions &o) { o.min_distance_m = std::nan(""); }}) {
+        KdTreeIcpOptions options;
+        change(options);
+        EXPECT_EQ(KdTreeIcp(options).set_target(target).code(), amb::host::Status::Code::invalid_argument);
+    }
+    PointCloud same;
+    for (int i = 0; i < 10; ++i) same.points.insert(same.points.end(), {0.1f, 0.2f, 0.3f});
+    const amb::host::Status coincide = KdTreeIcp(KdTreeIcpOptions{}).set_target(same);
+    EXPECT_NE(coincide.message().find("coincide"), std::string::npos) << coincide.message();
 }
 
 TEST(KdTreeIcp, EstimatesTargetNormalsFromNeighbours) {

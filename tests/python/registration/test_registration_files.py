@@ -1,4 +1,5 @@
-"""Surfel models as PLY read back by a real reader (trimesh), and kd-tree ICP on the real Stanford scans."""
+"""Surfel models as PLY read back by a real reader (trimesh), and kd-tree ICP with its defaults on the real
+Stanford scans."""
 import numpy as np
 import pytest
 
@@ -40,16 +41,22 @@ def test_bad_files_name_themselves(tmp_path):
         amb_core.read_point_cloud_ply(str(tmp_path / "bad.ply"))
 
 
-def test_point_to_plane_icp_aligns_the_stanford_bunny(shared_data):
-    from amb_harness.evals import bunny
+@pytest.mark.parametrize("source_name, target_name", [("bun045.ply", "bun000.ply"), ("bun090.ply", "bun000.ply"),
+                                                       ("bun090.ply", "bun045.ply")])
+def test_the_default_icp_aligns_the_real_stanford_scans_from_5_degrees_and_1_cm_off(shared_data, source_name,
+                                                                                    target_name):
+    from amb_harness.fixtures import stanford_scans
+    from amb_harness.support.rotations import rotation_angle_deg
     folder = shared_data / "stanford_bunny"
-    poses = bunny.read_conf(folder / "bun.conf")
-    target, _ = amb_core.read_point_cloud_ply(str(folder / "bun000.ply"))
-    source, _ = amb_core.read_point_cloud_ply(str(folder / "bun045.ply"))
-    truth = np.linalg.inv(poses["bun000.ply"]) @ poses["bun045.ply"]
-    start = bunny.perturbation(np.random.default_rng(1)) @ truth
-    T, _, last = bunny.register(source, target, start, "point-to-plane")
-    rotation_deg, translation_mm = bunny.errors(T, truth)
-    assert bunny.errors(start, truth)[0] == pytest.approx(5.0, abs=1e-6)
-    assert rotation_deg < 0.5 and translation_mm < 1.0
-    assert last["inlier_fraction"] > 0.9
+    truth = stanford_scans.true_transform(stanford_scans.read_conf(folder / "bun.conf"), source_name, target_name)
+    source, target = stanford_scans.read_scan(folder, source_name), stanford_scans.read_scan(folder, target_name)
+    start = stanford_scans.perturbation(np.random.default_rng(1), 5.0, 0.01) @ truth
+    assert rotation_angle_deg(truth[:3, :3].T @ start[:3, :3]) == pytest.approx(5.0, abs=1e-6)
+    result = amb_core.register_clouds(source, target, start)   # the defaults of amb register
+    T = result["transform"]
+    assert rotation_angle_deg(truth[:3, :3].T @ T[:3, :3]) < 0.5
+    assert 1000 * np.linalg.norm(T[:3, 3] - truth[:3, 3]) < 1.0
+    assert result["converged"]
+    spacing = result["point_spacing_m"]
+    assert 0.0004 < spacing < 0.0007   # the scans' own resolution, about half a millimetre
+    assert result["gates_m"][0] == pytest.approx(32 * spacing) and result["gates_m"][-1] == pytest.approx(2 * spacing)
