@@ -89,7 +89,7 @@ host::PointCloud cloud_in(const FloatArray &points, const ::py::object &normals,
 void bind_registration(::py::module_ &m) {
     m.def("register_clouds", &register_clouds, ::py::arg("source"), ::py::arg("target"), ::py::arg("T_init"),
           ::py::arg("method") = "point-to-plane", ::py::arg("loss") = "tukey", ::py::arg("max_distance_m") = ::py::none(),
-          ::py::arg("min_distance_m") = ::py::none(), ::py::arg("max_iterations") = 60, ::py::arg("target_normals") = ::py::none(),
+          ::py::arg("min_distance_m") = ::py::none(), ::py::arg("max_iterations") = 30, ::py::arg("target_normals") = ::py::none(),
           "kd-tree ICP (Eq. 5.2 or point-to-plane) over gates halving from max_distance_m to min_distance_m (None: 32 and 2 "
           "times the target's point spacing), Tukey-weighted unless loss='none': the transform mapping source points into "
           "the target's frame");

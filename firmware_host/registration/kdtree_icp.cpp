@@ -32,7 +32,7 @@ KdTreeIcp::~KdTreeIcp() = default;
 Status KdTreeIcp::set_target(const PointCloud &target) {
     const KdTreeIcpOptions &o = options_;
     if (!(o.max_distance_m >= 0 && o.min_distance_m >= 0 && o.coarse_gate_spacings > 0 && o.fine_gate_spacings > 0 &&
-          o.max_iterations >= 1 && o.normal_neighbours >= 3 && std::isfinite(o.max_distance_m + o.min_distance_m +
+          o.max_iterations >= 1 && o.normal_neighbours >= 3 && o.converged_relative_residual >= 0 && std::isfinite(o.max_distance_m + o.min_distance_m +
           o.coarse_gate_spacings + o.fine_gate_spacings)))
         return Status::error(Status::Code::invalid_argument,
                              "ICP options out of range: gates >= 0, gate spacings > 0, max_iterations >= 1, normal_neighbours >= 3");
@@ -155,17 +155,21 @@ Status KdTreeIcp::run_stage(double gate_m, Eigen::Matrix4d &T, RegistrationResul
         const Eigen::Vector3f t = T.topRightCorner<3, 1>().cast<float>();
         for (std::size_t i = 0; i < n; ++i)
             Eigen::Vector3f::Map(&moved_[3 * i]) = r * Eigen::Map<const Eigen::Vector3f>(&source_points_[3 * i]) + t;
+        // The nearest target point within the gate: a search bounded by the gate gives up early on the
+        // source points the target never saw (FLANN marks them with an infinite distance).
         flann::Matrix<std::size_t> nearest(nearest_.data(), n, 1);
         flann::Matrix<float> distances(distances_sq_.data(), n, 1);
-        index_->knnSearch(flann::Matrix<float>(moved_.data(), n, 3), nearest, distances, 1,
-                          flann::SearchParams(flann::FLANN_CHECKS_UNLIMITED));
+        flann::SearchParams within_gate(flann::FLANN_CHECKS_UNLIMITED);
+        within_gate.max_neighbors = 1;
+        within_gate.sorted = false;
+        index_->radiusSearch(flann::Matrix<float>(moved_.data(), n, 3), nearest, distances, float(gate_sq), within_gate);
         const Eigen::Vector3d pivot = T.topLeftCorner<3, 3>() * source_centroid_ + T.topRightCorner<3, 1>();
         amb::PointToPlaneSystem plane(pivot);
         amb::PointToPointSystem point;
         double squared = 0;
         std::size_t inliers = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            if (distances_sq_[i] > gate_sq) continue;
+            if (!(distances_sq_[i] <= gate_sq)) continue;
             const Eigen::Map<const Eigen::Vector3f> s(&moved_[3 * i]), d(&target_points_[3 * nearest_[i]]);
             const double apart = std::sqrt(double(distances_sq_[i]));
             const double weight = robust ? tukey_weight(apart, gate_m) : 1.0;
@@ -181,8 +185,15 @@ Status KdTreeIcp::run_stage(double gate_m, Eigen::Matrix4d &T, RegistrationResul
             ++inliers;
         }
         ++result.iterations;
+        const double previous_fraction = result.inlier_fraction, previous_residual = result.residual_m;
         result.inlier_fraction = double(inliers) / double(n);
         result.residual_m = inliers ? std::sqrt(squared / double(inliers)) : 0.0;
+        // Settled: the same pairs within the gate, and their residual changed by a relative 1e-6 or less.
+        if (iteration > 1 && result.inlier_fraction == previous_fraction &&
+            std::abs(result.residual_m - previous_residual) <= options_.converged_relative_residual * previous_residual) {
+            result.converged = true;
+            break;
+        }
         Eigen::Matrix4d step;
         const bool solved = options_.method == IcpMethod::point_to_plane ? plane.solve(step) : point.solve(step);
         if (!solved)

@@ -22,7 +22,10 @@
 // - Only finite points (and, with normals, finite non-zero normals) take part; the rest are counted and left.
 //
 // A stage has converged when a step turns the source by less than converged_rotation_rad and moves its
-// centroid by less than converged_translation_m. The target's tree and the working buffers are made once,
+// centroid by less than converged_translation_m, or when an iteration finds the same number of pairs within
+// the gate as the one before and their RMS residual changed by converged_relative_residual or less (as
+// Open3D's ICP stops; point-to-point creeps along a surface in ever smaller steps, and the step test alone
+// lets it run to max_iterations). The target's tree and the working buffers are made once,
 // in set_target and the first align; iterations reuse them.
 #pragma once
 
@@ -47,9 +50,10 @@ struct KdTreeIcpOptions {
     double min_distance_m = 0;          // the last stage's gate; 0: fine_gate_spacings point spacings
     double coarse_gate_spacings = 32;
     double fine_gate_spacings = 2;
-    int max_iterations = 60;            // per stage
+    int max_iterations = 30;            // per stage (as Open3D's ICP has it)
     double converged_rotation_rad = 1e-6;
     double converged_translation_m = 1e-7;
+    double converged_relative_residual = 1e-6;
     int normal_neighbours = 12;  // neighbours of a target point that fix its normal when the target has none
 };
 

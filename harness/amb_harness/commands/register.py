@@ -48,7 +48,7 @@ def add_arguments(parser):
                              "(default 32 times the target's point spacing)")
     parser.add_argument("--min-distance", type=positive_number,
                         help="metres, the last (finest) gate (default 2 times the target's point spacing)")
-    parser.add_argument("--max-iterations", type=at_least_one, default=60, help="per gate (default 60)")
+    parser.add_argument("--max-iterations", type=at_least_one, default=30, help="per gate (default 30)")
     parser.add_argument("--intrinsics", help="fx,fy,cx,cy of depth PNGs")
     parser.add_argument("--depth-scale", type=positive_number,
                         help="depth PNG units per metre (e.g. 1000 for mm, 5000 for TUM)")

@@ -11,7 +11,8 @@ The peer is Open3D's registration_icp, point-to-point and point-to-plane (normal
 estimate_normals), with its documented convergence criteria, on the same pairs from the same starts. A
 single gate is all it takes, so it is given ours three ways: our first (coarsest) gate, our last
 (finest), and our whole schedule, one call per gate. The work differs in that Open3D weights every pair
-within the gate alike.
+within the gate alike; both search each gate's pairs with their own kd-tree, ours FLANN's, Open3D's
+nanoflann, on one thread.
 """
 import time
 
@@ -39,10 +40,14 @@ def errors(T, truth):
 
 
 def worst(runs):
-    """The largest rotation and translation errors, and the mean seconds, of a list of (rot, trans, s)."""
-    rot, trans, seconds = np.array(runs).T
-    return {"rot_err_deg_max": float(rot.max()), "trans_err_mm_max": float(trans.max()),
-            "seconds_mean": float(seconds.mean())}
+    """The largest rotation and translation errors, the mean seconds (and iterations, where counted) of a
+    list of (rot, trans, seconds[, iterations])."""
+    columns = np.array(runs).T
+    figures = {"rot_err_deg_max": float(columns[0].max()), "trans_err_mm_max": float(columns[1].max()),
+               "seconds_mean": float(columns[2].mean())}
+    if len(columns) > 3:
+        figures["iterations_mean"] = float(columns[3].mean())
+    return figures
 
 
 class Open3dRegistration:
@@ -86,7 +91,7 @@ def measure(options):
             for start in starts:
                 began = time.perf_counter()
                 result = amb_core.register_clouds(source, target, start, method=method)
-                runs.append((*errors(result["transform"], truth), time.perf_counter() - began))
+                runs.append((*errors(result["transform"], truth), time.perf_counter() - began, result["iterations"]))
                 schedule = result["gates_m"]
             ours[method] += runs
             figures[method] = {**worst(runs), "point_spacing_mm": 1000 * result["point_spacing_m"]}
@@ -107,6 +112,7 @@ def measure(options):
                "point_to_point_rot_err_deg_max": point["rot_err_deg_max"],
                "point_to_point_trans_err_mm_max": point["trans_err_mm_max"],
                "point_to_point_seconds_mean": point["seconds_mean"],
+               "iterations_mean": plane["iterations_mean"], "point_to_point_iterations_mean": point["iterations_mean"],
                "pairs": per_pair, "perturbations_per_pair": PERTURBATIONS,
                "gates_m_of_the_last_pair": schedule}
     return {"metrics": metrics, "peers": {"open3d": {name: worst(runs) for name, runs in peer.items()}}}
