@@ -11,8 +11,7 @@ The peer is Open3D's registration_icp, point-to-point and point-to-plane (normal
 estimate_normals), with its documented convergence criteria, on the same pairs from the same starts. A
 single gate is all it takes, so it is given ours three ways: our first (coarsest) gate, our last
 (finest), and our whole schedule, one call per gate. The work differs in that Open3D weights every pair
-within the gate alike; both search each gate's pairs with their own kd-tree, ours FLANN's, Open3D's
-nanoflann, on one thread.
+within the gate alike; each searches the pairs with its own kd-tree (ours FLANN's), on one thread.
 """
 import time
 
