@@ -33,14 +33,14 @@ def measure(options):
     started = time.perf_counter()
     motion = BendMotion()
     boxes = designs(RANDOM_BOXES, options.seed)
-    baseline = _record_baseline(boxes[0], motion, options.seed)
+    baseline = _record_baseline(boxes[0], motion, options.seed, options.realism)
     tested, correct, misclassified = 0, 0, []
     proposals_found, real_hinges = 0, 0
     position_errors, rotation_errors, hinge_errors_deg = [], [], []
     lost = 0
     refinements = []
     for index, design in enumerate(boxes):
-        with BoxWorld(design, seed=options.seed + 1000 + index) as world:
+        with BoxWorld(design, seed=options.seed + 1000 + index, realism=options.realism) as world:
             session = BoxSession(world, seed=options.seed + 2000 + index)
             for line in design.lines:
                 hinge = session.hinge_of_line(line)
@@ -59,6 +59,7 @@ def measure(options):
             if design.name in ("A", "B"):
                 _refine_wrong_hinges(session, design, motion, baseline, refinements)
     metrics = {
+        "realism": options.realism,
         "hinge_classification_acc": correct / tested,
         "potential_hinges": tested,
         "misclassified": misclassified,
@@ -103,9 +104,9 @@ def _refine_wrong_hinges(session, design, motion, baseline, refinements):
                             "lowest_fit": result.lowest_fit, "scored": result.hinges_scored})
 
 
-def _record_baseline(design, motion, seed):
+def _record_baseline(design, motion, seed, realism):
     """Sec. 6.4.4.3: the effort of the test motion over a known hinge, recorded once (never aborted)."""
-    with BoxWorld(design, seed=seed + 999) as world:
+    with BoxWorld(design, seed=seed + 999, realism=realism) as world:
         session = BoxSession(world, seed=seed + 998)
         result = session.trial(session.hinge_of_line(design.lines[BASELINE_LINE]), motion, [1e6])
     return result.raw_effort_n

@@ -10,7 +10,6 @@ import os
 
 import numpy as np
 
-from amb_harness.sim import SimWorld
 from amb_harness.sim.hand_scenes import hand_box, make_scene
 from amb_harness.sim.robot import SimCamera, SimRobot
 from amb_harness.support.core import amb_core
@@ -26,7 +25,7 @@ BEHAVIOUR_ITERATIONS = 10  # ... and the behaviour's own cap, which must not dec
 def centre_in(description, scene):
     """CentreHand in one scene: the behaviour's result, the true hand centre's distance from the image
     centre at the end (pixels; inf when the hand left the view), and the commands outside the limits."""
-    with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
+    with scene.world(description) as world:
         robot, camera = SimRobot(world), SimCamera(world, depth=False)
         result = amb_core.centre_hand(robot, camera, str(description.path), f"[centre]\nmax_iterations = {BEHAVIOUR_ITERATIONS}")
         box = hand_box(world.frame_truth().hand_mask)
@@ -36,21 +35,22 @@ def centre_in(description, scene):
 
 
 def scene_outcome(job):
-    """One start pose of the eval, job = (robot description path or None, seed)."""
-    robot, seed = job
+    """One start pose of the eval, job = (robot description path or None, seed, realism level)."""
+    robot, seed, realism = job
     description = load_robot_description(robot)
-    result, error, outside = centre_in(description, make_scene(description, seed, distractors=False))
+    result, error, outside = centre_in(description, make_scene(description, seed, False, realism))
     return {"error_px": error, "iterations": result["iterations"], "centred": bool(result["centred"]),
             "outside": outside}
 
 
 def measure(options):
     scenes = int(os.environ.get("AMB_CENTRE_SCENES", "100"))
-    jobs = [(options.robot, options.seed * 100003 + 50000 + i) for i in range(scenes)]
+    jobs = [(options.robot, options.seed * 100003 + 50000 + i, options.realism) for i in range(scenes)]
     outcomes = run_all(scene_outcome, jobs, "eval centre")
     errors = [o["error_px"] for o in outcomes]
     finite = [e for e in errors if np.isfinite(e)]
     metrics = {
+        "realism": options.realism,
         "scenes": scenes,
         "success_rate": sum(o["error_px"] <= SUCCESS_PX and o["iterations"] <= SUCCESS_ITERATIONS
                             for o in outcomes) / scenes,

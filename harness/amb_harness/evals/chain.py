@@ -41,14 +41,14 @@ DEVICE_WORLDS = 3
 
 
 def world_outcome(job):
-    """One world of the eval, job = (robot description path, seed, with distractors, on devices)."""
-    robot_file, seed, distractors, devices = job
-    folder = RESULTS / "chain" / Path(robot_file).stem / (f"devices-{seed}" if devices else f"world-{seed}")
+    """One world of the eval, job = (robot description path, seed, with distractors, on devices, realism)."""
+    robot_file, seed, distractors, devices, realism = job
+    folder = RESULTS / "chain" / realism / Path(robot_file).stem / (f"devices-{seed}" if devices else f"world-{seed}")
     if devices:
         shutil.rmtree(folder, ignore_errors=True)
-        run = run_chain_on_devices(robot_file, seed, distractors, folder, score=score_chain)
+        run = run_chain_on_devices(robot_file, seed, distractors, folder, score=score_chain, realism=realism)
     else:
-        run = run_chain(robot_file, seed, distractors, folder, fresh=True, score=score_chain)
+        run = run_chain(robot_file, seed, distractors, folder, fresh=True, score=score_chain, realism=realism)
     return {"seed": seed, "distractors": distractors, "ok": run.result["ok"],
             "failed_layer": run.result["failed_layer"], "reason": run.result["reason"],
             "truth_reads": run.truth_reads_during_chain, "refused": run.refused_commands,
@@ -68,7 +68,8 @@ def measure(options):
     if options.devices and devices_available():
         raise SystemExit(f"amb eval chain --devices: {devices_available()}")
     worlds = int(os.environ.get("AMB_CHAIN_WORLDS", str(DEVICE_WORLDS if options.devices else WORLDS)))
-    jobs = [(robot_file, options.seed * 100003 + 70000 + i, i % 2 == 1, options.devices) for i in range(worlds)]
+    jobs = [(robot_file, options.seed * 100003 + 70000 + i, i % 2 == 1, options.devices, options.realism)
+            for i in range(worlds)]
     outcomes = run_all(world_outcome, jobs, "eval chain")
     finished = [o for o in outcomes if o["ok"]]
     failures = defaultdict(Counter)
@@ -78,6 +79,7 @@ def measure(options):
     urdf = [o.get("urdf_accepted_by_check_urdf") for o in finished]
     metrics = {
         "robot": robot_file,
+        "realism": options.realism,
         "devices": bool(options.devices),
         "worlds": worlds,
         "worlds_with_distractors": sum(o["distractors"] for o in outcomes),

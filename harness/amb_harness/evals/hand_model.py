@@ -48,14 +48,14 @@ def variants():
 
 
 def build(job):
-    """One hand model, job = (robot file, seed, folder, overrides); its figures against the truth."""
-    robot_file, seed, folder, overrides = job
+    """One hand model, job = (robot file, seed, folder, overrides, realism); its figures against the truth."""
+    robot_file, seed, folder, overrides, realism = job
     resume = bool(overrides)
     if resume:
         shutil.rmtree(folder, ignore_errors=True)
-        shutil.copytree(FOLDER / "base", folder)
+        shutil.copytree(folder.parent / "base", folder)
     run = run_chain(robot_file, seed, False, folder, HAND_LAYERS, overrides, resume=resume, fresh=not resume,
-                    score=score_hand_model)
+                    score=score_hand_model, realism=realism)
     if not run.result["ok"]:
         raise RuntimeError(f"amb eval hand_model: {run.result['failed_layer']} failed: {run.result['reason']}")
     figures = run.records["hand_model"]["figures"]
@@ -68,18 +68,20 @@ def build(job):
 def measure(options):
     robot_file = str(options.robot or DEFAULT_ROBOT)
     description = load_robot_description(robot_file)
-    base = build((robot_file, options.seed, FOLDER / "base", ""))
+    folder = FOLDER / options.realism
+    base = build((robot_file, options.seed, folder / "base", "", options.realism))
     MODEL_FILE.parent.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(FOLDER / "base" / "hand_model.ply", MODEL_FILE)
+    shutil.copyfile(folder / "base" / "hand_model.ply", MODEL_FILE)
     # Variants whose settings are the base's are the base.
     base_text = behaviour_settings(description)["hand_model"]
     chosen = variants()
     distinct = {name: text for name, text in chosen.items() if behaviour_settings(description, text)["hand_model"] != base_text}
-    results = run_all(build, [(robot_file, options.seed, FOLDER / name, text) for name, text in distinct.items()],
+    results = run_all(build, [(robot_file, options.seed, folder / name, text, options.realism)
+                              for name, text in distinct.items()],
                          "eval hand_model")
     measured = dict(zip(distinct, results))
     variant = {name: measured.get(name, base) for name in chosen}
-    metrics = {**base, "model_file": str(MODEL_FILE), "options": base_text,
+    metrics = {"realism": options.realism, **base, "model_file": str(MODEL_FILE), "options": base_text,
                "thesis_method": variant["thesis_method"],
                "with_unconfirmed_removed": variant["with_unconfirmed_removed"],
                "erosion_rms_mm": {name: variant[name]["rms_mm"] for name in chosen if name.startswith("erosion")},

@@ -39,14 +39,14 @@ SCORES = ("axis_dir_err_deg_max", "axis_dir_err_deg_mean", "axis_pos_err_mm_max"
 def measure(options):
     robot_file = str(options.robot or DEFAULT_ROBOT)
     description = load_robot_description(robot_file)
-    out = RESULTS / "kinematics"
+    out = RESULTS / "kinematics" / options.realism
     reference = {}
 
     def score(run, world, camera):
         reference["rgb"] = world.capture().rgb  # the joints are back at the reference pose
         score_chain(run, world, camera)
 
-    run = run_chain(robot_file, options.seed, False, out, fresh=True, score=score)
+    run = run_chain(robot_file, options.seed, False, out, fresh=True, score=score, realism=options.realism)
     if not run.result["ok"]:
         raise SystemExit(f"amb eval kinematics: {run.result['failed_layer']} failed: {run.result['reason']}")
     model = load_model(out / "model.json")
@@ -56,6 +56,7 @@ def measure(options):
     kinematics_drawing.draw_histograms(grid["translation_m"], grid["rotation_rad"], out / "grid_errors.png")
     layer = run.records["kinematics"]
     metrics = {
+        "realism": options.realism,
         "joints_identified": layer["figures"]["joints_identified"],
         "sweeps_redone": layer["figures"]["sweeps_redone"],
         "prismatic_joints": [j["name"] for j in model.joints if j["type"] == "prismatic"],

@@ -65,13 +65,14 @@ def measure(options):
             raise RuntimeError(f"amb-host record failed: {recorded.stderr.strip()}")
         replay = probe(tools, str(oni))
 
-    wave = wave_comparison(tools)
+    wave = wave_comparison(tools, options.realism)
     k = direct["intrinsics"]
     camera = meta["camera"]
     counted = max(direct["counted_frames"], 1)
     bare_per_frame = bare["allocations"] / max(bare["counted_frames"], 1)
     return {
         "metrics": {
+            "realism_of_the_wave_comparison": options.realism,
             "roundtrip_exact": matches_fixture(replay, truth, times),
             "fixture_exact": matches_fixture(direct, truth, times),
             "frames": len(replay["frames"]),
@@ -88,13 +89,13 @@ def measure(options):
     }
 
 
-def wave_comparison(tools):
-    """LocateHandWithWave recorded on the simulated robot, then replayed through the direct fixture path and
-    through OpenNI2Camera: whether all three agree (wave_replay.compare_locations)."""
+def wave_comparison(tools, realism):
+    """LocateHandWithWave recorded on the simulated robot (at the realism level given), then replayed through
+    the direct fixture path and through OpenNI2Camera: whether all three agree (wave_replay.compare_locations)."""
     description = load_robot_description()
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(scratch) / "wave_search"
-        original = location_json(record_wave_search(make_scene(description, WAVE_SCENE_SEED, distractors=True),
+        original = location_json(record_wave_search(make_scene(description, WAVE_SCENE_SEED, True, realism),
                                                     folder, description), 0)
         direct = compare_locations(location_json(*replay_wave_search(folder)), original)
         through_openni2 = compare_locations(run_openni2_replay(tools, folder), original)

@@ -80,12 +80,13 @@ def away_pose(description, mark, rng):
     return pose
 
 
-def measure_arm(description, seed, repetitions):
-    """The repeatability and accuracy procedure on a world drawn from seed; distances in millimetres."""
+def measure_arm(description, seed, repetitions, realism="ideal"):
+    """The repeatability and accuracy procedure on a world drawn from seed, at the realism level given;
+    distances in millimetres."""
     if repetitions < 2:
         raise ValueError(f"repeatability: at least 2 repetitions are needed (Eq. 3.5), got {repetitions}")
     rng = np.random.default_rng(seed)
-    with SimWorld(description, seed=seed) as world:
+    with SimWorld(description, seed=seed, realism=realism) as world:
         robot = start_epos_robot(world)
         speeds = [SLOW_SPEED_FRACTION * joint.max_speed_rad_s for joint in description.joints]
         start, _ = robot.read_positions()
@@ -124,6 +125,6 @@ def measure_arm(description, seed, repetitions):
 def measure(options):
     description = load_robot_description(options.robot)
     repetitions = int(os.environ.get("AMB_REPEATABILITY_N", "10"))
-    metrics = measure_arm(description, options.seed, repetitions)
+    metrics = {"realism": options.realism, **measure_arm(description, options.seed, repetitions, options.realism)}
     metrics["thesis_bert_accuracy_mm"] = THESIS_BERT_ACCURACY_MM
     return {"metrics": metrics, "peers": {}}

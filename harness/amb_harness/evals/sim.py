@@ -1,6 +1,8 @@
 """amb eval sim: the simulated world against its own ground truth and models.
 
-- the Kinect's depth noise on a flat wall at 0.6, 1.0 and 2.0 m against sigma_z(z) of Nguyen et al.;
+- the Kinect's depth noise on a flat wall at 0.6, 1, 2 and 3 m: each pixel's spread over NOISE_FRAMES
+  frames against sigma_z(z) of Nguyen et al.; what stays from frame to frame (a real device's fixed
+  pattern); the distance at which two pixels' noise stops being alike (correlation length, 1/e);
 - the hand mask: the ground-truth hand mesh, posed by T_cam_hand and projected with the intrinsics by an
   independent rasteriser, against the rendered segmentation, over the 180 degree wrist turn of Sec. 4.2.3
   with distractors in view;
@@ -9,6 +11,7 @@
 """
 import numpy as np
 
+from amb_harness.metrics.depth_noise import correlation_length_px, fixed_pattern_rms, temporal_sigma
 from amb_harness.sim import SceneOptions, SimWorld
 from amb_harness.sim.flat_wall import flat_wall_world, wall_depths_m
 from amb_harness.sim.kinect import axial_sigma_m
@@ -16,8 +19,8 @@ from amb_harness.sim.rasterise import intersection_over_union, predicted_hand_ma
 from amb_harness.support.robot_description import load_robot_description
 
 DESCRIPTION = "simulated Kinect noise, hand-mask truth, determinism and joints against their models"
-NOISE_DISTANCES_M = (0.6, 1.0, 2.0)
-NOISE_FRAMES = 3
+NOISE_DISTANCES_M = (0.6, 1.0, 2.0, 3.0)
+NOISE_FRAMES = 8
 WRIST_TURN_FRAMES = 36          # one every 5 degrees of the 180 degree turn
 WRIST_TURN_SPEED_RAD_S = np.pi / 6
 DETERMINISM_FRAMES = 5
@@ -26,29 +29,32 @@ SCENE = SceneOptions(distractors=("periodic", "pendulum", "random_box"), flicker
 
 def measure(options):
     description = load_robot_description(options.robot)
-    metrics = {}
-    errors = []
+    metrics = {"realism": options.realism}
+    errors, lengths = [], []
     for distance in NOISE_DISTANCES_M:
-        with flat_wall_world(description, distance, seed=options.seed) as world:
+        with flat_wall_world(description, distance, seed=options.seed, realism=options.realism) as world:
             measured, true = wall_depths_m(world, NOISE_FRAMES)
-        valid = measured > 0
-        sigma = float(np.std(measured[valid] - true[valid]))
+        sigma, _ = temporal_sigma(measured, true)
         errors.append(abs(sigma / axial_sigma_m(distance) - 1))
         metrics[f"noise_sigma_mm_at_{distance:g}m"] = 1000 * sigma
         metrics[f"noise_sigma_model_mm_at_{distance:g}m"] = 1000 * axial_sigma_m(distance)
-        metrics[f"valid_fraction_at_{distance:g}m"] = float(valid.mean())
+        metrics[f"fixed_pattern_rms_mm_at_{distance:g}m"] = 1000 * fixed_pattern_rms(measured, true)
+        metrics[f"valid_fraction_at_{distance:g}m"] = float((measured > 0).mean())
+        if np.all(measured > 0):
+            lengths.append(correlation_length_px(measured))
     metrics["noise_sigma_rel_err_max"] = max(errors)
-    metrics.update(_wrist_turn(description, options.seed))
-    metrics["deterministic"] = _deterministic(description, options.seed)
+    metrics["noise_correlation_length_px"] = float(np.median(lengths)) if lengths else None
+    metrics.update(_wrist_turn(description, options.seed, options.realism))
+    metrics["deterministic"] = _deterministic(description, options.seed, options.realism)
     return {"metrics": metrics, "peers": {}}
 
 
-def _wrist_turn(description, seed):
+def _wrist_turn(description, seed, realism):
     """Turns the wrist from -90 to +90 degrees; the hand-mask IoU and the joints, frame by frame."""
     pronation = description.joint_names.index("wrist_pronation")
     max_speeds = np.array([joint.max_speed_rad_s for joint in description.joints])
     ious, offset_errors, speed_ratios = [], [], []
-    with SimWorld(description, seed=seed, scene=SCENE) as world:
+    with SimWorld(description, seed=seed, scene=SCENE, realism=realism) as world:
         robot = world.robot_truth()
         targets = world.measured_positions()
         targets[pronation] = -np.pi / 2
@@ -74,11 +80,11 @@ def _wrist_turn(description, seed):
             "joint_speed_fraction_of_limit_max": float(max(speed_ratios))}
 
 
-def _deterministic(description, seed):
+def _deterministic(description, seed, realism):
     """Two worlds of one seed give identical frames; a world of another seed gives other ones."""
     runs = []
     for run_seed in (seed, seed, seed + 1):
-        with SimWorld(description, seed=run_seed, scene=SCENE) as world:
+        with SimWorld(description, seed=run_seed, scene=SCENE, realism=realism) as world:
             world.command(world.measured_positions() + 0.05)
             frames = []
             for _ in range(DETERMINISM_FRAMES):

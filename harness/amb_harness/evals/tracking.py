@@ -79,12 +79,12 @@ def track_test_poses(world, tracker):
 
 def measure(options):
     robot_file = str(options.robot or DEFAULT_ROBOT)
-    metrics = {}
+    metrics = {"realism": options.realism}
     for label, overrides in (("", ""), ("thesis_method", THESIS_HAND_MODEL)):
-        folder = FOLDER / (label or "base")
+        folder = FOLDER / options.realism / (label or "base")
         if overrides:
             shutil.rmtree(folder, ignore_errors=True)
-            shutil.copytree(FOLDER / "base", folder)
+            shutil.copytree(folder.parent / "base", folder)
         measured = {}
 
         def measure_tracking(run, world, camera, measured=measured, folder=folder):
@@ -93,7 +93,7 @@ def measure(options):
             measured["surfels"] = tracker.surfels
 
         run = run_chain(robot_file, options.seed, False, folder, HAND_LAYERS, overrides, resume=bool(overrides),
-                        fresh=not overrides, score=measure_tracking)
+                        fresh=not overrides, score=measure_tracking, realism=options.realism)
         if not run.result["ok"]:
             raise SystemExit(f"amb eval tracking: {run.result['failed_layer']} failed: {run.result['reason']}")
         figures = precision_and_accuracy(measured["poses"])

@@ -9,7 +9,6 @@ import os
 
 import numpy as np
 
-from amb_harness.sim import SimWorld
 from amb_harness.sim.hand_scenes import box_iou, hand_box, make_scene
 from amb_harness.sim.robot import SimCamera, SimRobot
 from amb_harness.support.core import amb_core
@@ -24,7 +23,7 @@ FALSE_POSITIVE_IOU = 0.1
 def locate_in(description, scene):
     """LocateHandWithWave in one scene: the behaviour's result, the true hand box (x0, y0, x1, y1) at the
     end, and how many commands the world refused."""
-    with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
+    with scene.world(description) as world:
         robot, camera = SimRobot(world), SimCamera(world, depth=False)
         result = amb_core.locate_hand_with_wave(robot, camera, str(description.path))
         truth = hand_box(world.frame_truth().hand_mask)
@@ -32,10 +31,10 @@ def locate_in(description, scene):
 
 
 def scene_outcome(job):
-    """One scene of the eval, job = (robot description path or None, seed, with distractors)."""
-    robot, seed, distractors = job
+    """One scene of the eval, job = (robot description path or None, seed, with distractors, realism level)."""
+    robot, seed, distractors, realism = job
     description = load_robot_description(robot)
-    result, truth, refused = locate_in(description, make_scene(description, seed, distractors))
+    result, truth, refused = locate_in(description, make_scene(description, seed, distractors, realism))
     x, y, w, h = result["box"]
     return {"outcome": result["outcome"], "distractors": distractors, "episodes": len(result["episodes"]),
             "iou": box_iou((x, y, x + w, y + h), truth) if result["outcome"] == "found" else None,
@@ -48,11 +47,12 @@ def succeeded(outcome):
 
 def measure(options):
     scenes = int(os.environ.get("AMB_WAVE_SCENES", "200"))
-    jobs = [(options.robot, options.seed * 100003 + i, i % 2 == 1) for i in range(scenes)]
+    jobs = [(options.robot, options.seed * 100003 + i, i % 2 == 1, options.realism) for i in range(scenes)]
     outcomes = run_all(scene_outcome, jobs, "eval wave")
     found = [o for o in outcomes if o["outcome"] == "found"]
     with_distractors = [o for o in outcomes if o["distractors"]]
     metrics = {
+        "realism": options.realism,
         "scenes": scenes,
         "success_rate": sum(map(succeeded, outcomes)) / scenes,
         "false_positive_rate": sum(o["iou"] < FALSE_POSITIVE_IOU for o in found) / scenes,

@@ -13,7 +13,6 @@ from pathlib import Path
 
 import numpy as np
 
-from amb_harness.sim import SimWorld
 from amb_harness.sim.hand_scenes import make_scene
 from amb_harness.sim.robot import SimCamera, SimRobot
 from amb_harness.support.core import amb_core
@@ -60,18 +59,18 @@ class ChainRun:
 
 
 def run_chain(robot_file, seed, distractors, folder, layers=(), overrides="", resume=False, fresh=False, score=None,
-              progress=None, devices=simulated_devices):
+              progress=None, devices=simulated_devices, realism="ideal"):
     """The chain in the world of seed (a start pose with the hand in view, distractors or not, as the wave
-    eval draws them) into folder (fresh: emptied first; resume: the chain reuses what it can of an earlier
+    eval draws them, at the realism level given) into folder (fresh: emptied first; resume: the chain reuses what it can of an earlier
     run there, which must have had the same seed), over devices(world) -> (robot, camera); score(run,
     world, camera), when given, fills run.scores with the world still open. ValueError when the chain
     cannot start (its message says why)."""
     description = load_robot_description(robot_file)
-    scene = make_scene(description, seed, distractors)
+    scene = make_scene(description, seed, distractors, realism)
     folder = Path(folder)
     if fresh:
         shutil.rmtree(folder, ignore_errors=True)
-    with SimWorld(description, seed=seed, scene=scene.scene, start_positions=scene.start_positions) as world:
+    with scene.world(description) as world:
         robot, camera = devices(world)
         reads_before = world.truth_reads
         started = time.perf_counter()

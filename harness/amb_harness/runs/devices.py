@@ -27,7 +27,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from amb_harness.runs.chain import ChainRun
-from amb_harness.sim import SimWorld
 from amb_harness.sim.epos_robot import WorldJoints
 from amb_harness.sim.hand_scenes import make_scene
 from amb_harness.support.core import amb_core
@@ -194,16 +193,16 @@ def chain_result(folder, layers, returncode):
 
 
 def run_chain_on_devices(robot_file, seed, distractors, folder, layers=(), settings=(), resume=False, score=None,
-                         on_frame=None, real_time=False, can_interface=None):
+                         on_frame=None, real_time=False, can_interface=None, realism="ideal"):
     """amb-host run, its own process, on the world of seed served as devices (runs/chain.run_chain's world);
     settings: --set TABLE.KEY=VALUE strings; on_frame(server, host process) after every frame sent, for a
     test's faults; score(run, world, server) as runs/chain's; real_time: the world follows the wall clock
     rather than the host's lock-step requests; can_interface: the drives and the host on a SocketCAN interface
-    (vcan0) rather than a socketpair."""
+    (vcan0) rather than a socketpair; realism: the world's level (support/realism.py)."""
     description = load_robot_description(robot_file)
-    scene = make_scene(description, seed, distractors)
+    scene = make_scene(description, seed, distractors, realism)
     with tempfile.TemporaryDirectory() as scratch, \
-            SimWorld(description, seed=seed, scene=scene.scene, start_positions=scene.start_positions) as world:
+            scene.world(description) as world:
         server = DeviceServer(world, description.path, scratch, can_interface)
         command = [str(WITH_FIXTURE_DRIVER), str(fixture_driver()), str(amb_host()), "run", "--robot", str(description.path), "--out",
                    str(folder), *server.host_arguments(real_time)]

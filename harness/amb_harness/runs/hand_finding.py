@@ -1,7 +1,6 @@
 """Hand finding runs on the simulated robot for the figures: one recorded LocateHandWithWave, and CentreHand's
 centring paths."""
 from amb_harness.runs.wave_recording import GreyKeepingCamera, episode_capacity, replay_first_episode
-from amb_harness.sim import SimWorld
 from amb_harness.sim.hand_scenes import hand_box, make_scene
 from amb_harness.sim.robot import SimCamera, SimRobot
 from amb_harness.support.core import amb_core
@@ -12,7 +11,7 @@ def record_location(description, config, seed):
     """LocateHandWithWave on the scene of `seed` (with distractors): its result, the replay of its first
     episode and the true hand box (x0, y0, x1, y1) at the end."""
     scene = make_scene(description, seed, distractors=True)
-    with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
+    with scene.world(description) as world:
         camera = GreyKeepingCamera(world, episode_capacity(config, description.camera.rate_hz))
         location = amb_core.locate_hand_with_wave(SimRobot(world), camera, str(description.path))
         truth = hand_box(world.frame_truth().hand_mask)
@@ -27,7 +26,7 @@ def centring_path(job):
     robot, seed = job
     description = load_robot_description(robot)
     scene = make_scene(description, seed, distractors=False)
-    with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
+    with scene.world(description) as world:
         result = amb_core.centre_hand(SimRobot(world), SimCamera(world, depth=False), str(description.path))
         return path_of(result, world)
 

@@ -26,7 +26,6 @@ from amb_harness.fixtures.generate import finish_fixture
 from amb_harness.fixtures.loader import load_fixture
 from amb_harness.fixtures.writer import FixtureWriter
 from amb_harness.runs.openni import run_with_driver
-from amb_harness.sim import SimWorld
 from amb_harness.sim.robot import SimCamera, SimRobot
 from amb_harness.support.core import amb_core
 from amb_harness.support.paths import ROOT
@@ -82,7 +81,7 @@ def record_wave_search(scene, folder, description=None):
     description = description or load_robot_description()
     writer = FixtureWriter(folder, [j.name for j in description.joints])
     try:
-        with SimWorld(description, seed=scene.seed, scene=scene.scene, start_positions=scene.start_positions) as world:
+        with scene.world(description) as world:
             robot, camera = RecordingRobot(world, writer), FixtureRecordingCamera(world, writer)
             location = amb_core.locate_hand_with_wave(robot, camera, str(description.path))
             robot_truth, duration = world.robot_truth(), world.time_s

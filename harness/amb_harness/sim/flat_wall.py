@@ -18,22 +18,20 @@ def camera_position_at_zero_pose(description):
     return data.xpos[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, description.camera_body)].copy()
 
 
-def flat_wall_world(description, distance_m, seed=0):
+def flat_wall_world(description, distance_m, seed=0, realism="ideal"):
     """A SimWorld at the zero pose (no homing offsets) with the wall distance_m in front of the camera;
     the camera then looks along the base's x axis, square on to the wall."""
     zero = np.zeros(len(description.joints))
     wall_x = camera_position_at_zero_pose(description)[0] + distance_m
     return SimWorld(description, seed=seed, start_positions=zero, homing_offsets=zero,
-                    scene=SceneOptions(table=False, wall_distance_m=wall_x))
+                    scene=SceneOptions(table=False, wall_distance_m=wall_x), realism=realism)
 
 
 def wall_depths_m(world, frames):
-    """Measured depths (metres, 0: no reading) and true depths over CENTRE_PATCH of `frames` captures,
-    one 1/30 s apart, flattened."""
-    measured, true = [], []
+    """Measured depths (metres, 0: no reading) of `frames` captures over CENTRE_PATCH, one 1/30 s apart
+    (frames x rows x columns), and the true depths there (rows x columns)."""
+    measured = []
     for _ in range(frames):
-        frame = world.capture()
-        measured.append(frame.depth_mm[CENTRE_PATCH] / 1000.0)
-        true.append(world.frame_truth().depth_noise_free_m[CENTRE_PATCH].astype(np.float64))
+        measured.append(world.capture().depth_mm[CENTRE_PATCH] / 1000.0)
         world.advance(1 / 30)
-    return np.concatenate(measured).ravel(), np.concatenate(true).ravel()
+    return np.array(measured), world.frame_truth().depth_noise_free_m[CENTRE_PATCH].astype(np.float64)

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from amb_harness.sim import SceneOptions, SimWorld
+from amb_harness.support.realism import check_realism
 from amb_harness.support.behaviour_settings import behaviour_settings
 from amb_harness.support.robot_description import exploratory_limits
 
@@ -21,6 +22,12 @@ class HandScene:
     seed: int
     start_positions: tuple
     scene: SceneOptions
+    realism: str = "ideal"
+
+    def world(self, description):
+        """The SimWorld of this scene (call close(), or use `with`)."""
+        return SimWorld(description, seed=self.seed, scene=self.scene, start_positions=self.start_positions,
+                        realism=self.realism)
 
 
 def hand_box(mask):
@@ -39,8 +46,9 @@ def box_iou(a, b):
     return inter / union if union else 0.0
 
 
-def make_scene(description, seed, distractors):
-    """A scene whose start pose shows the hand, drawn from seed; distractors: whether to add some."""
+def make_scene(description, seed, distractors, realism="ideal"):
+    """A scene whose start pose shows the hand, drawn from seed; distractors: whether to add some; realism:
+    the level of its world (support/realism.py)."""
     rng = np.random.default_rng(seed)
     if distractors:
         names = [n for n in ("periodic", "pendulum", "random_box") if rng.random() < 0.6] or ["pendulum"]
@@ -60,5 +68,5 @@ def make_scene(description, seed, distractors):
         box = hand_box(mask)
         if box and mask.sum() >= MIN_HAND_PIXELS and box[0] >= MARGIN_PX and box[1] >= MARGIN_PX \
                 and box[2] <= camera.width - MARGIN_PX and box[3] <= camera.height - MARGIN_PX:
-            return HandScene(seed, tuple(pose), scene)
+            return HandScene(seed, tuple(pose), scene, check_realism(realism))
     raise RuntimeError(f"seed {seed}: no start pose with the hand in view in {ATTEMPTS} attempts")

@@ -18,6 +18,9 @@ one quantum is a depth step of s z^2 / (f_ir b) (2.9 mm at 1 m). In this order:
    sigma_gauss^2 = sigma_z^2 - step^2 / 12 - (1 mm)^2 / 12, but exact also where the quantum and the
    millimetre are of a size and the two roundings interact.
 
+A real device (the `real` realism level, kinect_device.py) adds two things to step 3: its fixed disparity
+offset, before the Gaussian, and the Gaussian's draws correlated between neighbouring pixels.
+
 Colour: every channel gets integer noise of standard deviation COLOUR_SIGMA: the count of set bits of 16
 random bits less 8, a binomial that is the Gaussian to within its rounding.
 """
@@ -77,10 +80,12 @@ def calibrated_disparity_sigma(scale, first_level, last_level):
 
 class KinectNoise:
     """The noise of a Kinect of intrinsics `camera` (a CameraSpec); depth_rng and colour_rng are the
-    numpy Generators every draw comes from."""
+    numpy Generators every draw comes from; device, a KinectDevice, adds a real device's own errors
+    (None: the per-pixel model alone)."""
 
-    def __init__(self, camera, depth_rng, colour_rng):
+    def __init__(self, camera, depth_rng, colour_rng, device=None):
         self._camera = camera
+        self._device = device
         self._depth_rng = depth_rng
         self._colour_bits = colour_rng.bit_generator
         baseline = camera.projector_baseline_m
@@ -117,6 +122,9 @@ class KinectNoise:
         last = len(self._millimetres_of_quanta) - 1
         index = np.minimum(jittered, np.float32(last)).astype(np.intp)
         noisy = self._standard_normal(quanta.shape)
+        if self._device is not None:
+            noisy = self._device.correlated(noisy)
+            jittered += np.where(quanta > 0, self._device.disparity_offset_quanta, np.float32(0))
         noisy *= np.take(self._sigma_of_quanta, index)
         noisy += jittered
         np.rint(noisy, out=noisy)

@@ -25,19 +25,24 @@ from amb_harness.sim.frame import Frame, FrameTruth
 from amb_harness.sim.hand_mesh import hand_mesh_from_model
 from amb_harness.sim.joint_profiles import JointProfiles
 from amb_harness.sim.kinect import KinectNoise
+from amb_harness.sim.kinect_device import draw_kinect_device
 from amb_harness.sim.model import build_model
+from amb_harness.support.realism import check_realism
 from amb_harness.sim.render import OffscreenCamera
 from amb_harness.sim.scene import SceneOptions
 
 
 class SimWorld:
-    def __init__(self, description, seed=0, scene=None, homing_offsets=None, start_positions=None):
-        """homing_offsets: the hidden power-on offsets (rad, one per joint, each within the joint's
+    def __init__(self, description, seed=0, scene=None, homing_offsets=None, start_positions=None, realism="ideal"):
+        """realism: a level of support/realism.py (`real` adds a real Kinect's and a geared arm's errors).
+        homing_offsets: the hidden power-on offsets (rad, one per joint, each within the joint's
         homing_uncertainty_rad); None draws them uniformly within +-homing_uncertainty_rad from seed.
         start_positions: true joint angles at t = 0, the joints at rest; None is the description's start pose."""
         self.description = description
         self.scene = scene if scene is not None else SceneOptions()
-        offsets_seed, depth_seed, colour_seed, distractor_seed = np.random.SeedSequence(seed).spawn(4)
+        self.realism = check_realism(realism)
+        # Spawned seeds depend on their index only: the fifth, the device's, leaves the first four as they were.
+        offsets_seed, depth_seed, colour_seed, distractor_seed, device_seed = np.random.SeedSequence(seed).spawn(5)
         offsets = self._homing_offsets(homing_offsets, np.random.default_rng(offsets_seed))
         start = self._start_positions(start_positions)
         self.time_s = 0.0
@@ -53,7 +58,10 @@ class SimWorld:
         self._hand_geoms = np.flatnonzero(self.model.geom_bodyid == self._hand_body)
         camera = description.camera
         self._camera = OffscreenCamera(self.model, camera_name, camera.width, camera.height)
-        self._noise = KinectNoise(camera, np.random.default_rng(depth_seed), np.random.default_rng(colour_seed))
+        self.kinect_device = (draw_kinect_device(camera, np.random.default_rng(device_seed))
+                              if self.realism == "real" else None)
+        self._noise = KinectNoise(camera, np.random.default_rng(depth_seed), np.random.default_rng(colour_seed),
+                                  self.kinect_device)
         self._rgb_noise_free = np.empty((camera.height, camera.width, 3), np.uint8)
         self._depth_noise_free = np.empty((camera.height, camera.width), np.float32)
         self._posed_time = self._rendered_time = None
@@ -120,7 +128,8 @@ class SimWorld:
         """The truth of the robot: its hidden homing offsets; every joint's type (revolute or prismatic)
         and axis (unit direction and a point, metres; a prismatic joint's point is where its slide is
         anchored) in the camera frame with all joints at zero, and T_base_cam there; the hand mesh
-        (vertices in the hand frame, triangle faces) as rendered."""
+        (vertices in the hand frame, triangle faces) as rendered; the realism level and, at `real`, what
+        was drawn for the Kinect device (kinect_device.py)."""
         self.truth_reads += 1
         zero_pose = mujoco.MjData(self.model)
         mujoco.mj_kinematics(self.model, zero_pose)
@@ -135,7 +144,8 @@ class SimWorld:
                 "joint_types": [joint.type for joint in self.description.joints],
                 "joint_axis_directions": directions, "joint_axis_points": points,
                 "T_base_cam_zero": T_base_cam,
-                "hand_vertices": vertices, "hand_faces": faces}
+                "hand_vertices": vertices, "hand_faces": faces, "realism": self.realism,
+                "kinect_device": self.kinect_device.truth() if self.kinect_device is not None else None}
 
     def truth_at(self, time, joints_true):
         """The hand's pose in the camera (4x4) and the noise-free depth (float32 metres, a copy) with the

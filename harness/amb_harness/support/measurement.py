@@ -11,6 +11,7 @@ import os
 import pkgutil
 import sys
 
+from amb_harness.support.realism import DEFAULT_REALISM, REALISM_LEVELS
 from amb_harness.support.paths import RESULTS
 
 KINDS = {"eval": "amb_harness.evals", "bench": "amb_harness.benches"}
@@ -33,6 +34,10 @@ def add_arguments(parser, kind):
     parser.add_argument("--json", action="store_true", help="end standard output with one JSON object")
     parser.add_argument("--robot", help="robot description (TOML) to use instead of robots/bert/bert.toml")
     parser.add_argument("--seed", type=int, default=0, help="seed of the simulated world (default 0)")
+    parser.add_argument("--realism", choices=REALISM_LEVELS, default=DEFAULT_REALISM,
+                        help=f"how hard the simulated world is (default {DEFAULT_REALISM}): ideal, the Kinect's noise "
+                             "pixel by pixel; real, with a real device's correlated noise and fixed distortion too "
+                             "(harness/amb_harness/support/realism.py)")
     parser.add_argument("--devices", action="store_true",
                         help="eval chain: amb-host runs the chain as its own process, the simulated robot served "
                              "to it as devices (CAN drives, a live OpenNI2 camera, a lock-step clock)")

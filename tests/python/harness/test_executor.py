@@ -19,7 +19,7 @@ def wave_figures(monkeypatch, cluster):
         monkeypatch.setenv("AMB_CLUSTER", cluster)
     else:
         monkeypatch.delenv("AMB_CLUSTER", raising=False)
-    return wave.measure(argparse.Namespace(robot=None, seed=0))["metrics"]
+    return wave.measure(argparse.Namespace(robot=None, seed=0, realism="ideal"))["metrics"]
 
 
 def test_the_wave_eval_gives_the_same_figures_on_a_dask_cluster(monkeypatch):

@@ -26,7 +26,7 @@ def test_depth_noise_on_a_flat_wall_matches_sigma_z(wall_at, distance):
     measured, true = wall_depths_m(wall_at(distance), frames=3)
     np.testing.assert_allclose(true, distance, atol=1e-5)      # the wall is where it was put
     assert np.all(measured > 0)
-    errors = measured - true
+    errors = measured - true                                    # every frame against the one truth
     sigma = axial_sigma_m(distance)
     assert abs(errors.mean()) < 0.1 * sigma
     assert errors.std() == pytest.approx(sigma, rel=0.10)
