@@ -15,7 +15,7 @@ import time
 from amb_harness.support.argument_types import at_least_one
 from amb_harness.support.build import build_environment, ensure_debian_packages
 from amb_harness.support.build import run as run_build_step
-from amb_harness.support.paths import ROBOTS, ROOT, SHARED_DATA
+from amb_harness.support.paths import ROOT, SHARED_DATA, robot_files
 
 HELP = "run the parsers' libFuzzer targets (clang, ASan, UBSan) for a while each; report executions and coverage"
 
@@ -26,7 +26,7 @@ TARGETS = ("pcapng", "candump", "canopen_frames", "sdo", "robot_toml", "model_js
 # Real files of the shape a target reads (read in place, never copied into the repository).
 REAL_SEEDS = {
     "pcapng": lambda: sorted((SHARED_DATA / "epos_capture").glob("*.pcapng")),
-    "robot_toml": lambda: sorted(ROBOTS.glob("*/*.toml")),
+    "robot_toml": robot_files,
     "ply": lambda: sorted((SHARED_DATA / "stanford_bunny").glob("*.ply")),
 }
 # Every sanitizer report ends the run as a crash the fuzzer saves.

@@ -9,11 +9,12 @@ the target reached (statusword bit 10), before the time to settle. Accuracy: the
 where the robot's nominal kinematics put it at the commanded angles, the largest over the mark and the
 other poses; before homing, the hidden power-on offsets (Sec. 5.1.1) make most of it.
 
-The simulated arm is rigid and has no play, and every return is to the same whole encoder count, so
-after settling r is at the floor of floating point; at target reached it shows the drives' settling
-window (one encoder count of each joint). The thesis's 2.91 mm came from play in BERT's printed joints, so
-r is reported as not comparable with it (repeatability_comparable: false) and the thesis's figure is not
-shown beside it until the simulated joints have backlash and compliance.
+At the `ideal` level the simulated arm is rigid and has no play, and every return is to the same whole
+encoder count, so after settling r is at the floor of floating point; at target reached it shows the
+drives' settling window (one encoder count of each joint), and r is not comparable with the thesis's
+2.91 mm, which came from play in BERT's printed joints. At `real` the joints have that play and bend
+under gravity (sim/arm_errors.py, the robot's simulation.toml), and r is set beside the thesis's figure
+(thesis_repeatability_ratio, r / 2.91 mm).
 """
 import os
 
@@ -26,6 +27,7 @@ from amb_harness.support.robot_description import exploratory_limits, load_robot
 
 DESCRIPTION = "ISO 9283 repeatability (Eq. 3.1-3.5) and accuracy of the simulated arm over the EPOS path (Sec. 3.3)"
 THESIS_BERT_ACCURACY_MM = 30.0        # Sec. 3.3.1: every position within 3 cm of the commanded one
+THESIS_BERT_REPEATABILITY_MM = 2.91   # Sec. 3.3.1, Fig. 3.6
 SLOW_SPEED_FRACTION = 0.2             # of each joint's max speed: the hand well under 5 cm/s
 SETTLE_S = 0.5                        # held still after settling, before the hand is measured
 AWAY_RAD = (0.15, 0.35)               # how far each arm joint moves away from the mark pose, either way
@@ -109,7 +111,7 @@ def measure_arm(description, seed, repetitions, realism="ideal"):
         return {
             "repetitions": repetitions,
             "repeatability_mm": float(1e3 * r),
-            "repeatability_comparable": False,   # rigid joints without play (see above)
+            "repeatability_comparable": realism == "real",   # only joints with play (see above)
             "mean_distance_mm": float(1e3 * mean_distance),
             "sigma_mm": float(1e3 * sigma),
             "repeatability_at_target_reached_mm": float(1e3 * repeatability(marks_at_target_reached)[0]),
@@ -127,4 +129,6 @@ def measure(options):
     repetitions = int(os.environ.get("AMB_REPEATABILITY_N", "10"))
     metrics = {"realism": options.realism, **measure_arm(description, options.seed, repetitions, options.realism)}
     metrics["thesis_bert_accuracy_mm"] = THESIS_BERT_ACCURACY_MM
+    if metrics["repeatability_comparable"]:
+        metrics["thesis_repeatability_ratio"] = metrics["repeatability_mm"] / THESIS_BERT_REPEATABILITY_MM
     return {"metrics": metrics, "peers": {}}

@@ -43,7 +43,7 @@ def finished(run, layer):
 def T_hand_model(run, world, camera):
     """Where the hand model's frame (the camera frame of the layer's first frame) sits in the true hand's."""
     first_time, first_readings = layer_frames(camera, run.records["hand_model"])[0]
-    T_cam_hand, _ = world.truth_at(first_time, first_readings + world.robot_truth()["homing_offsets"])
+    T_cam_hand, _ = world.truth_at(first_time, world.true_links(first_readings, first_time))
     return np.linalg.inv(T_cam_hand)
 
 
@@ -54,12 +54,11 @@ def score_hand_model(run, world, camera):
     if record is None:
         return
     truth = world.robot_truth()
-    offsets = truth["homing_offsets"]
     frames = layer_frames(camera, record)
     # What the model should cover is what the camera saw while it was built: the wrist turn's frames (the
     # distal turns after it only track and remove, and show the hand from angles it never merged).
     built_until = frames[0][0] + record["figures"]["turn_s"] + 1e-6
-    views = [world.truth_at(t, q + offsets) for t, q in frames[::VIEW_EVERY] if t <= built_until]
+    views = [world.truth_at(t, world.true_links(q, t)) for t, q in frames[::VIEW_EVERY] if t <= built_until]
     samples = sample_mesh(truth["hand_vertices"], truth["hand_faces"], MESH_SAMPLES, np.random.default_rng(run.seed))
     seen = seen_mask(samples, views, world.description.camera)
     surfels = amb_core.read_surfel_ply(str(run.folder / "hand_model.ply"))
@@ -70,7 +69,7 @@ def score_hand_model(run, world, camera):
     run.scores.update(model_to_mesh(surfels["positions"], placed, discs))
     # The tracker's pose at the layer's end against the truth there (the model frame carried by each).
     last_time, last_readings = frames[-1]
-    T_cam_hand_end, _ = world.truth_at(last_time, last_readings + offsets)
+    T_cam_hand_end, _ = world.truth_at(last_time, world.true_links(last_readings, last_time))
     true_end = T_cam_hand_end @ placed
     tracked = hand_model_state(run.folder)["T_cam_model"]
     run.scores.update({"seen_mesh_samples": int(seen.sum()),
@@ -85,8 +84,8 @@ def score_kinematics(run, world, camera):
         return
     description = world.description
     model = load_model(run.folder / "model.json")
-    # The layer's reference pose: where the layer before it left the joints.
-    reference_true = np.asarray(run.records["hand_model"]["readings"]) + world.robot_truth()["homing_offsets"]
+    # The layer's reference pose: where the layer before it left the joints, and the kinematics layer too.
+    reference_true = world.true_links(run.records["hand_model"]["readings"])
     endpoints = [SimpleNamespace(name=j["name"], endpoints=SimpleNamespace(**j["endpoint"]))
                  for j in record["figures"]["joints"]]
     identified = SimpleNamespace(model=model, true_axes=true_axes_in_camera(world, reference_true),

@@ -80,9 +80,10 @@ def trapezoid(position, velocity, target, speed, acceleration):
 class ProfileAxis:
     """One joint under profile position control, in the controller's (encoder) frame."""
 
-    def __init__(self, position, time=0.0):
+    def __init__(self, position, time=0.0, direction=1.0):
         self._segments = [_Segment(time, position, 0.0, 0.0, position)]
         self.target = position
+        self._direction_before = direction   # the way the joint last moved before the current move
 
     def plan(self, time, target, speed, acceleration):
         """The segments of a move to target starting at time, without adopting them."""
@@ -98,8 +99,20 @@ class ProfileAxis:
         return segments
 
     def adopt(self, segments):
+        self._direction_before = self.direction(segments[0].start)
         self._segments = segments
         self.target = segments[-1].p
+
+    def direction(self, time):
+        """+1 or -1: the way the demand last moved at time (the side a gear's play was last taken up on)."""
+        index = max(i for i, segment in enumerate(self._segments) if time >= segment.start)
+        velocity = self._segments[index].demand_velocity(time - self._segments[index].start)
+        if velocity != 0:
+            return math.copysign(1.0, velocity)
+        for earlier in reversed(self._segments[:index]):
+            if earlier.v != 0 or earlier.a != 0:
+                return math.copysign(1.0, earlier.v if earlier.v != 0 else earlier.a)
+        return self._direction_before
 
     def sample(self, time):
         """(demand, actual angle) at time (not before the last command)."""
@@ -159,6 +172,10 @@ class JointProfiles:
 
     def true(self, time):
         return self.measured(time) + self.offsets
+
+    def directions(self, time):
+        """Per joint, +1 or -1: the way it last moved (ProfileAxis.direction)."""
+        return np.array([axis.direction(time) for axis in self._axes])
 
     def targets(self):
         return np.array([axis.target for axis in self._axes])

@@ -19,6 +19,7 @@ import numbers
 import mujoco
 import numpy as np
 
+from amb_harness.sim.arm_errors import ArmErrors, load_arm_error_parameters
 from amb_harness.sim.distractors import Distractors
 from amb_harness.sim.environment import FLOOR_Z_M, TABLE_TOP_Z_M
 from amb_harness.sim.frame import Frame, FrameTruth
@@ -66,6 +67,8 @@ class SimWorld:
         self._depth_noise_free = np.empty((camera.height, camera.width), np.float32)
         self._posed_time = self._rendered_time = None
         self._frame_index = 0
+        self._arm = self._arm_errors(description) if self.realism == "real" else None
+        self._play_at_capture = {}    # capture time -> the way each joint last moved (the arm's play)
         self.truth_reads = 0
 
     # -- the robot, as its controllers see it -------------------------------------------------------
@@ -86,8 +89,27 @@ class SimWorld:
         return self._profiles.measured(self.time_s)
 
     def true_positions(self):
+        """The links' true angles now (at `real`, past the arm's play and deflection: arm_errors.py)."""
         self.truth_reads += 1
-        return self._profiles.true(self.time_s)
+        return self._links_now()
+
+    def true_links(self, readings, time_s=None):
+        """The links' true angles when the encoders read `readings`: readings + the homing offsets, and at
+        `real` the arm's play and deflection on top, the play on the side it was at the frame captured at
+        time_s (None: now). For scoring a frame after a run from the readings noted with it."""
+        self.truth_reads += 1
+        motors = np.asarray(readings, dtype=np.float64) + self._profiles.offsets
+        if self._arm is None:
+            return motors
+        return self._arm.links(motors, self._profiles.directions(self.time_s) if time_s is None
+                               else self._play_at(time_s))
+
+    def _play_at(self, time_s):
+        """The arm's play as it was at the frame captured at time_s (to within a microsecond)."""
+        nearest = min(self._play_at_capture, key=lambda t: abs(t - time_s), default=None)
+        if nearest is None or abs(nearest - time_s) > 1e-6:
+            raise ValueError(f"true_links: no frame was captured at {time_s} s")
+        return self._play_at_capture[nearest]
 
     def is_settled(self):
         """Every joint has reached its target and stopped."""
@@ -99,6 +121,8 @@ class SimWorld:
         depth=False gives colour alone (depth_mm None), without the cost of the depth noise, for a caller
         that only looks at colour; the colour is the same either way."""
         self._render_noise_free()
+        if self._arm is not None:
+            self._play_at_capture[self.time_s] = self._profiles.directions(self.time_s)
         frame = Frame(depth_mm=self._noise.depth_mm(self._depth_noise_free) if depth else None,
                       rgb=self._noise.colour(self._rgb_noise_free), time_s=self.time_s, index=self._frame_index)
         self._frame_index += 1
@@ -121,7 +145,7 @@ class SimWorld:
         measured = self.measured_positions()
         return FrameTruth(time_s=self.time_s, T_cam_hand=T_cam_hand, T_base_cam=T_base_cam,
                           hand_mask=self._camera.segment(self.data, self._hand_geoms),
-                          joints_true=measured + self._profiles.offsets, joints_measured=measured,
+                          joints_true=self._links_now(), joints_measured=measured,
                           depth_noise_free_m=self._depth_noise_free.copy())
 
     def robot_truth(self):
@@ -145,13 +169,14 @@ class SimWorld:
                 "joint_axis_directions": directions, "joint_axis_points": points,
                 "T_base_cam_zero": T_base_cam,
                 "hand_vertices": vertices, "hand_faces": faces, "realism": self.realism,
-                "kinect_device": self.kinect_device.truth() if self.kinect_device is not None else None}
+                "kinect_device": self.kinect_device.truth() if self.kinect_device is not None else None,
+                "arm_errors": self._arm.parameters.truth() if self._arm is not None else None}
 
     def truth_at(self, time, joints_true):
         """The hand's pose in the camera (4x4) and the noise-free depth (float32 metres, a copy) with the
         joints at joints_true and the distractors where they were at `time`: the truth of a frame taken
-        earlier, from the readings the robot had then and the homing offsets (scoring after a run). The
-        world's own state is left as it was."""
+        earlier, from the links' angles then (true_links of the readings the robot had; scoring after a
+        run). The world's own state is left as it was."""
         self.truth_reads += 1
         self.data.qpos[self._qpos_addresses] = joints_true
         self._distractors.place(self.model, self.data, time)
@@ -183,11 +208,20 @@ class SimWorld:
         """Puts the joints, distractors and lights where they are at the current time."""
         if self._posed_time == self.time_s:
             return
-        self.data.qpos[self._qpos_addresses] = self._profiles.true(self.time_s)
+        self.data.qpos[self._qpos_addresses] = self._links_now()
         self._distractors.place(self.model, self.data, self.time_s)
         mujoco.mj_kinematics(self.model, self.data)
         mujoco.mj_camlight(self.model, self.data)
         self._posed_time = self.time_s
+
+    def _links_now(self):
+        motors = self._profiles.true(self.time_s)
+        return motors if self._arm is None else self._arm.links(motors, self._profiles.directions(self.time_s))
+
+    def _arm_errors(self, description):
+        joint_ids = [self._id(mujoco.mjtObj.mjOBJ_JOINT, joint.name) for joint in description.joints]
+        return ArmErrors(self.model, load_arm_error_parameters(description), self._qpos_addresses,
+                         [self.model.jnt_dofadr[j] for j in joint_ids])
 
     def _pose_of(self, body, data=None):
         if data is None:

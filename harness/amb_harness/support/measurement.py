@@ -36,7 +36,8 @@ def add_arguments(parser, kind):
     parser.add_argument("--seed", type=int, default=0, help="seed of the simulated world (default 0)")
     parser.add_argument("--realism", choices=REALISM_LEVELS, default=DEFAULT_REALISM,
                         help=f"how hard the simulated world is (default {DEFAULT_REALISM}): ideal, the Kinect's noise "
-                             "pixel by pixel; real, with a real device's correlated noise and fixed distortion too "
+                             "pixel by pixel and rigid links; real, with a real Kinect's correlated noise and fixed "
+                             "distortion and the arm's play and compliance too "
                              "(harness/amb_harness/support/realism.py)")
     parser.add_argument("--devices", action="store_true",
                         help="eval chain: amb-host runs the chain as its own process, the simulated robot served "

@@ -14,6 +14,12 @@ FIXTURE_CACHE = BUILD / "fixtures"
 RESULTS = BUILD / "results"  # the latest result of every eval and bench, for amb report
 OUT = ROOT / "out"
 ROBOTS = ROOT / "robots"
+
+
+def robot_files():
+    """Every robot description: robots/NAME/NAME.toml (a robot's folder holds other TOML files too, such
+    as the simulator's simulation.toml)."""
+    return sorted(p for p in ROBOTS.glob("*/*.toml") if p.stem == p.parent.name)
 SCENARIOS = ROOT / "sim_fixtures"
 # Real public data beside the checkout (../shared/data); tests skip with a message where it is absent.
 SHARED_DATA = Path(os.environ.get("AMB_SHARED_DATA", ROOT.parent / "shared" / "data"))

@@ -1,9 +1,10 @@
-"""How hard a simulated world is. `ideal`: the Kinect's noise pixel by pixel (kinect.py) and joints that go
-exactly where their profiles say. `real`: what a real Kinect adds (kinect_device.py: correlated noise, a
-fixed distortion pattern) and, in time, what a geared arm adds."""
+"""How hard a simulated world is. `ideal`: the Kinect's noise pixel by pixel (sim/kinect.py) and links that go
+exactly where their motors' profiles say. `real`: what a real Kinect adds (sim/kinect_device.py: correlated
+noise, a fixed distortion pattern) and what a geared arm adds (sim/arm_errors.py: play and compliance, with
+the robot's simulation.toml)."""
 REALISM_LEVELS = ("ideal", "real")
-# The level evals and benches run at unless told. It becomes `real` once the arm's errors (backlash,
-# compliance) and the colour camera's are in; until then `real` is the Kinect's depth errors alone.
+# The level evals and benches run at unless told. It becomes `real` once the rest of a real device's
+# errors are in (intrinsics the robot does not know exactly, lateral noise at edges, the colour camera's).
 DEFAULT_REALISM = "ideal"
 
 

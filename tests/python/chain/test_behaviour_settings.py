@@ -5,10 +5,10 @@ import math
 import pytest
 
 from amb_harness.support.behaviour_settings import behaviour_settings
-from amb_harness.support.paths import ROBOTS
+from amb_harness.support.paths import ROBOTS, robot_files
 from amb_harness.support.robot_description import exploratory_limits, load_robot_description
 
-ROBOT_FILES = sorted(ROBOTS.glob("*/*.toml"))
+ROBOT_FILES = robot_files()
 
 
 @pytest.mark.parametrize("path", ROBOT_FILES, ids=lambda p: p.stem)

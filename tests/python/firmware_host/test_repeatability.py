@@ -73,3 +73,12 @@ def test_the_arm_returns_to_its_mark_over_the_epos_path(description):
     assert metrics["repeatability_at_target_reached_mm"] <= 8 * 1e3 * counts_m
     assert metrics["repeatability_mm"] <= metrics["repeatability_at_target_reached_mm"]
     assert metrics["accuracy_mm"] > 1.0  # unhomed: the power-on offsets show
+
+
+def test_with_play_in_its_joints_the_arm_repeats_as_the_thesis_measured_bert(description):
+    pytest.importorskip("amb_core", reason="the pybind11 module is built by ./amb test")
+    metrics = eval_repeatability.measure_arm(description, seed=0, repetitions=10, realism="real")
+    assert not metrics["halted"]
+    assert metrics["repeatability_comparable"] is True
+    # Sec. 3.3.1: 2.91 mm over 10 returns; the simulator is to give it within a factor of 1.5.
+    assert 2.91 / 1.5 <= metrics["repeatability_mm"] <= 2.91 * 1.5

@@ -16,7 +16,7 @@ from amb_harness.commands.register import read_cloud
 from amb_harness.fixtures.loader import FixtureError, load_fixture
 from amb_harness.fixtures.writer import FixtureWriter
 from amb_harness.support.model_file import ModelFileError, load_model
-from amb_harness.support.paths import ROBOTS, ROOT
+from amb_harness.support.paths import ROBOTS, ROOT, robot_files
 from amb_harness.support.robot_description import RobotDescriptionError, load_robot_description
 
 REGRESSIONS = ROOT / "fuzz" / "regressions"
@@ -92,7 +92,7 @@ def test_register_reads_a_depth_png_or_refuses_it(data, tmp_path, amb_core):
 
 def robot_texts():
     # The C++ target's inputs hold overrides after a NUL byte: the description is what comes before it.
-    return [seed.split(b"\0")[0] for seed in committed("robot_toml", also=sorted(ROBOTS.glob("*/*.toml")))]
+    return [seed.split(b"\0")[0] for seed in committed("robot_toml", also=robot_files())]
 
 
 @EXAMPLES

@@ -1,0 +1,81 @@
+"""A geared arm's errors (the `real` realism level): the links sag under gravity by the joint's
+compliance and rest on one side of its play, the side gravity pulls to or, where gravity barely loads
+the joint, the side the motor last pushed from; the encoders still read the motors."""
+import dataclasses
+
+import numpy as np
+import pytest
+
+from amb_harness.sim.arm_errors import ArmErrorsError, load_arm_error_parameters
+
+
+def settle(world):
+    while not world.is_settled():
+        world.advance(0.05)
+    world.advance(0.2)
+
+
+def test_ideal_links_are_the_motors_and_real_ones_sag_by_play_and_compliance(make_world, description):
+    ideal = make_world(seed=2)
+    real = make_world(seed=2, realism="real")
+    np.testing.assert_array_equal(ideal.measured_positions(), real.measured_positions())
+    motors = real.measured_positions() + real.robot_truth()["homing_offsets"]
+    np.testing.assert_array_equal(ideal.true_positions(), motors)
+    parameters = load_arm_error_parameters(description)
+    shoulder = description.joint_names.index("shoulder_flexion")
+    links = real.true_positions()
+    tau = real._arm.gravity_torques(links)
+    assert abs(tau[shoulder]) > 1.0   # the arm's weight hangs on the shoulder
+    expected = motors[shoulder] - np.sign(tau[shoulder]) * parameters.backlash_rad[shoulder] / 2 \
+        - tau[shoulder] / parameters.stiffness_nm_per_rad[shoulder]
+    assert links[shoulder] == pytest.approx(expected, abs=1e-9)
+    assert 0.5 < np.degrees(abs(links[shoulder] - motors[shoulder])) < 5.0
+
+
+def test_a_joint_gravity_barely_loads_rests_on_the_side_it_was_last_pushed_from(make_world, description):
+    world = make_world(seed=4, realism="real")
+    parameters = load_arm_error_parameters(description)
+    tau = world._arm.gravity_torques(world.true_positions())
+    light = int(np.argmin(np.abs(tau) + 1e3 * (parameters.backlash_rad == 0)))
+    assert abs(tau[light]) < parameters.preload_torque_nm
+    home = world.measured_positions()
+    links = []
+    for approach in (+0.1, -0.1):   # come back to the same reading from above, then from below
+        away = home.copy()
+        away[light] += approach
+        world.command(away)
+        settle(world)
+        world.command(home)
+        settle(world)
+        links.append(world.true_positions()[light])
+    # Driven down to it, the link lags above the motor by half the play; driven up, below it.
+    assert links[0] - links[1] == pytest.approx(parameters.backlash_rad[light], rel=0.05)
+
+
+def test_true_links_of_a_captured_frames_readings_are_that_frames_truth(make_world):
+    world = make_world(seed=6, realism="real")
+    world.command(world.measured_positions() + 0.05)
+    noted = []
+    for _ in range(10):
+        world.advance(1 / 30)
+        frame = world.capture()
+        noted.append((frame.time_s, world.measured_positions(), world.frame_truth().joints_true))
+    world.advance(1.0)
+    for time_s, readings, truth in noted:
+        np.testing.assert_allclose(world.true_links(readings, time_s), truth, atol=1e-12)
+    with pytest.raises(ValueError, match="no frame was captured at"):
+        world.true_links(noted[0][1], noted[0][0] + 0.5)
+
+
+@pytest.mark.parametrize("text, message", [
+    ('[arm]\npreload_torque_nm = -1\n', "arm.preload_torque_nm: expected a number >= 0"),
+    ('[arm]\npreload_torque_nm = 0.3\n', "joint neck_pan: missing"),
+    ('[arm]\npreload_torque_nm = 0.3\n[[joint]]\nname = "neck_pan"\nbacklash_rad = 0.01\nstiffness_nm_per_rad = 0\n',
+     "joint neck_pan: stiffness_nm_per_rad: expected a number > 0"),
+    ('[arm\n', "not valid TOML"),
+])
+def test_a_bad_simulation_file_is_named_with_its_key(tmp_path, description, text, message):
+    (tmp_path / "simulation.toml").write_text(text)
+    moved = dataclasses.replace(description, path=tmp_path / description.path.name)
+    with pytest.raises(ArmErrorsError, match=message):
+        load_arm_error_parameters(moved)
