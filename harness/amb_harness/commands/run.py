@@ -3,6 +3,7 @@ robot: the same C++ chain, the same models folder (every layer's files and run.j
 import sys
 
 from amb_harness.support.paths import OUT
+from amb_harness.support.realism import DEFAULT_REALISM, REALISM_LEVELS
 
 HELP = "build the models on the simulated robot: the chain of layers, as amb-host run does on a robot"
 LAYERS = ("find_hand", "centre", "hand_model", "kinematics")
@@ -12,6 +13,9 @@ def add_arguments(parser):
     parser.add_argument("--robot", help="robot description (TOML; default robots/bert/bert.toml)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the simulated world (default 0)")
     parser.add_argument("--distractors", action="store_true", help="a world with the wave eval's distractors")
+    parser.add_argument("--realism", choices=REALISM_LEVELS, default=DEFAULT_REALISM,
+                        help=f"how hard the simulated world is (default {DEFAULT_REALISM}; "
+                             "harness/amb_harness/support/realism.py)")
     parser.add_argument("--out", default=str(OUT / "run"), help="the models folder (default out/run)")
     parser.add_argument("--layers", help=f"the layers to run, comma-separated ({','.join(LAYERS)}; default all)")
     parser.add_argument("--resume", action="store_true",
@@ -42,7 +46,8 @@ def run(args):
     layers = args.layers.split(",") if args.layers else []
     try:
         chained = run_chain(args.robot or DEFAULT_ROBOT, args.seed, args.distractors, args.out, layers,
-                            overrides_toml(args.set), resume=args.resume, progress=stderr_progress("amb run: "))
+                            overrides_toml(args.set), resume=args.resume, progress=stderr_progress("amb run: "),
+                            realism=args.realism)
     except ValueError as error:  # the chain could not start: the message says why
         raise SystemExit(f"amb run: {error}") from None
     for record in chained.result["records"]:
