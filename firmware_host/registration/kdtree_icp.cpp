@@ -31,11 +31,13 @@ KdTreeIcp::~KdTreeIcp() = default;
 
 Status KdTreeIcp::set_target(const PointCloud &target) {
     const KdTreeIcpOptions &o = options_;
-    if (!(o.max_distance_m >= 0 && o.min_distance_m >= 0 && o.coarse_gate_spacings > 0 && o.fine_gate_spacings > 0 &&
-          o.max_iterations >= 1 && o.normal_neighbours >= 3 && o.converged_relative_residual >= 0 && std::isfinite(o.max_distance_m + o.min_distance_m +
-          o.coarse_gate_spacings + o.fine_gate_spacings)))
+    const bool gates_ok = o.max_distance_m >= 0 && o.min_distance_m >= 0 && o.coarse_gate_spacings > 0 &&
+                          o.fine_gate_spacings > 0 &&
+                          std::isfinite(o.max_distance_m + o.min_distance_m + o.coarse_gate_spacings + o.fine_gate_spacings);
+    if (!gates_ok || o.max_iterations < 1 || o.normal_neighbours < 3 || !(o.converged_relative_residual >= 0))
         return Status::error(Status::Code::invalid_argument,
-                             "ICP options out of range: gates >= 0, gate spacings > 0, max_iterations >= 1, normal_neighbours >= 3");
+                             "ICP options out of range: gates >= 0, gate spacings > 0, max_iterations >= 1, "
+                             "normal_neighbours >= 3, converged_relative_residual >= 0");
     if (!target.normals.empty() && target.normals.size() != target.points.size())
         return Status::error(Status::Code::invalid_argument, "the target has normals for only some points");
     const bool with_normals = !target.normals.empty();
@@ -188,7 +190,8 @@ Status KdTreeIcp::run_stage(double gate_m, Eigen::Matrix4d &T, RegistrationResul
         const double previous_fraction = result.inlier_fraction, previous_residual = result.residual_m;
         result.inlier_fraction = double(inliers) / double(n);
         result.residual_m = inliers ? std::sqrt(squared / double(inliers)) : 0.0;
-        // Settled: the same pairs within the gate, and their residual changed by a relative 1e-6 or less.
+        // Settled: as many pairs within the gate as the iteration before, and their residual changed by a
+        // relative converged_relative_residual or less.
         if (iteration > 1 && result.inlier_fraction == previous_fraction &&
             std::abs(result.residual_m - previous_residual) <= options_.converged_relative_residual * previous_residual) {
             result.converged = true;

@@ -34,11 +34,11 @@ def measure(options):
     for distance in NOISE_DISTANCES_M:
         with flat_wall_world(description, distance, seed=options.seed, realism=options.realism) as world:
             measured, true = wall_depths_m(world, NOISE_FRAMES)
-        sigma, _ = temporal_sigma(measured, true)
+        sigma, mean_rms = temporal_sigma(measured, true)
         errors.append(abs(sigma / axial_sigma_m(distance) - 1))
         metrics[f"noise_sigma_mm_at_{distance:g}m"] = 1000 * sigma
         metrics[f"noise_sigma_model_mm_at_{distance:g}m"] = 1000 * axial_sigma_m(distance)
-        metrics[f"fixed_pattern_rms_mm_at_{distance:g}m"] = 1000 * fixed_pattern_rms(measured, true)
+        metrics[f"fixed_pattern_rms_mm_at_{distance:g}m"] = 1000 * fixed_pattern_rms(sigma, mean_rms, NOISE_FRAMES)
         metrics[f"valid_fraction_at_{distance:g}m"] = float((measured > 0).mean())
         if np.all(measured > 0):
             lengths.append(correlation_length_px(measured))

@@ -18,11 +18,10 @@ def temporal_sigma(measured, true):
     return sigma, float(np.sqrt((means ** 2).mean()))
 
 
-def fixed_pattern_rms(measured, true):
-    """The RMS of the error that stays from frame to frame: the mean error's RMS less the part that the
-    mean of the frames' noise contributes (sigma^2 / frames)."""
-    sigma, mean_rms = temporal_sigma(measured, true)
-    return float(np.sqrt(max(mean_rms ** 2 - sigma ** 2 / len(measured), 0.0)))
+def fixed_pattern_rms(sigma, mean_rms, frames):
+    """The RMS of the error that stays from frame to frame, from temporal_sigma's two figures over `frames`
+    frames: the mean error's RMS less the part that the mean of the frames' noise contributes (sigma^2 / frames)."""
+    return float(np.sqrt(max(mean_rms ** 2 - sigma ** 2 / frames, 0.0)))
 
 
 def correlation_length_px(measured):

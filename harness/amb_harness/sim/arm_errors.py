@@ -14,10 +14,12 @@ link is at
 
 tau is MuJoCo's bias force with the arm at rest (mj_rne without velocities): the torque each motor must
 give to hold the arm where it is, from the masses of the bodies' geoms. q is found by fixed-point
-iteration from q = m, to FIXED_POINT_TOLERANCE_RAD. The parameters are a robot's own, in simulation.toml beside its description
-(`[arm]` preload_torque_nm; one `[[joint]]` per joint with its name, and backlash_rad and
-stiffness_nm_per_rad, or for a prismatic joint backlash_m and stiffness_n_per_m, its force in newtons).
+iteration from q = m, to FIXED_POINT_TOLERANCE_RAD. The parameters are a robot's own, in simulation.toml
+beside its description (`[arm]` preload_torque_nm; one `[[joint]]` per joint with its name, and
+backlash_rad and stiffness_nm_per_rad, or for a prismatic joint backlash_m and stiffness_n_per_m, its
+force in newtons).
 """
+import math
 import tomllib
 from dataclasses import dataclass
 
@@ -50,32 +52,38 @@ def load_arm_error_parameters(description):
     path = description.path.parent / "simulation.toml"
     where = path.name
     try:
-        data = tomllib.loads(path.read_text())
+        data = tomllib.loads(path.read_bytes().decode("utf-8"))
     except OSError as error:
         raise ArmErrorsError(f"{description.path.name}: the `real` level needs {path.name} beside it "
                              f"(the arm's backlash and stiffness): {error.strerror}") from error
-    except tomllib.TOMLDecodeError as error:
+    except (UnicodeDecodeError, tomllib.TOMLDecodeError) as error:
         raise ArmErrorsError(f"{where}: not valid TOML: {error}") from error
-    preload = data.get("arm", {}).get("preload_torque_nm")
-    if not isinstance(preload, (int, float)) or isinstance(preload, bool) or not preload >= 0:
-        raise ArmErrorsError(f"{where}: arm.preload_torque_nm: expected a number >= 0, got {preload!r}")
-    joints = {entry.get("name"): entry for entry in data.get("joint", [])}
+    arm, entries = data.get("arm"), data.get("joint", [])
+    if not isinstance(arm, dict):
+        raise ArmErrorsError(f"{where}: arm: expected a table with preload_torque_nm, got {arm!r}")
+    if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
+        raise ArmErrorsError(f"{where}: joint: expected an array of tables ([[joint]])")
+    preload = _number(where, "arm.preload_torque_nm", arm.get("preload_torque_nm"), positive=False)
+    joints = {str(entry.get("name")): entry for entry in entries}
     backlash, stiffness = [], []
     for joint in description.joints:
         entry = joints.pop(joint.name, None)
         if entry is None:
             raise ArmErrorsError(f"{where}: joint {joint.name}: missing")
         keys = ("backlash_m", "stiffness_n_per_m") if joint.type == PRISMATIC else ("backlash_rad", "stiffness_nm_per_rad")
-        for key, values, lowest in ((keys[0], backlash, 0.0), (keys[1], stiffness, None)):
-            value = entry.get(key)
-            if not isinstance(value, (int, float)) or isinstance(value, bool) or not np.isfinite(value) \
-                    or (value < lowest if lowest is not None else value <= 0):
-                bound = ">= 0" if lowest is not None else "> 0"
-                raise ArmErrorsError(f"{where}: joint {joint.name}: {key}: expected a number {bound}, got {value!r}")
-            values.append(float(value))
+        backlash.append(_number(where, f"joint {joint.name}: {keys[0]}", entry.get(keys[0]), positive=False))
+        stiffness.append(_number(where, f"joint {joint.name}: {keys[1]}", entry.get(keys[1]), positive=True))
     if joints:
-        raise ArmErrorsError(f"{where}: joints {sorted(map(str, joints))} are not the robot's")
-    return ArmErrorParameters(float(preload), np.array(backlash), np.array(stiffness))
+        raise ArmErrorsError(f"{where}: joints {sorted(joints)} are not the robot's")
+    return ArmErrorParameters(preload, np.array(backlash), np.array(stiffness))
+
+
+def _number(where, key, value, positive):
+    """value as a float, or a one-line error naming the key: finite, and > 0 (positive) or >= 0."""
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or not math.isfinite(value) \
+            or (value <= 0 if positive else value < 0):
+        raise ArmErrorsError(f"{where}: {key}: expected a number {'> 0' if positive else '>= 0'}, got {value!r}")
+    return float(value)
 
 
 class ArmErrors:

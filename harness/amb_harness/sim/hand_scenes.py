@@ -7,8 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from amb_harness.sim import SceneOptions, SimWorld
-from amb_harness.support.realism import check_realism
 from amb_harness.support.behaviour_settings import behaviour_settings
+from amb_harness.support.realism import check_realism
 from amb_harness.support.robot_description import exploratory_limits
 
 ARM_SPREAD_RAD = 0.25      # each centring joint within this of the description's start pose

@@ -80,10 +80,10 @@ def trapezoid(position, velocity, target, speed, acceleration):
 class ProfileAxis:
     """One joint under profile position control, in the controller's (encoder) frame."""
 
-    def __init__(self, position, time=0.0, direction=1.0):
+    def __init__(self, position, time=0.0):
         self._segments = [_Segment(time, position, 0.0, 0.0, position)]
         self.target = position
-        self._direction_before = direction   # the way the joint last moved before the current move
+        self._direction_before = 1.0   # the way the joint last moved before the current move (none yet: +)
 
     def plan(self, time, target, speed, acceleration):
         """The segments of a move to target starting at time, without adopting them."""
@@ -105,7 +105,7 @@ class ProfileAxis:
 
     def direction(self, time):
         """+1 or -1: the way the demand last moved at time (the side a gear's play was last taken up on)."""
-        index = max(i for i, segment in enumerate(self._segments) if time >= segment.start)
+        index = self._index_at(time)
         velocity = self._segments[index].demand_velocity(time - self._segments[index].start)
         if velocity != 0:
             return math.copysign(1.0, velocity)
@@ -124,9 +124,12 @@ class ProfileAxis:
         return time >= self._segments[-1].start
 
     def _segment_at(self, time):
-        for segment in reversed(self._segments):
-            if time >= segment.start:
-                return segment
+        return self._segments[self._index_at(time)]
+
+    def _index_at(self, time):
+        for index in range(len(self._segments) - 1, -1, -1):
+            if time >= self._segments[index].start:
+                return index
         raise ValueError(f"time {time} s is before the current move started ({self._segments[0].start} s)")
 
 

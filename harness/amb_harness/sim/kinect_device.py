@@ -12,6 +12,7 @@ seed (the `real` realism level).
   term that grows towards the corners. An offset of q quanta is a depth error of about q s z^2 / (f b):
   0.35 quanta is 1 mm at 1 m and 4 mm at 2 m.
 """
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -62,6 +63,7 @@ def draw_kinect_device(camera, rng):
     return KinectDevice(CORRELATION_BLUR_PX, offset.astype(np.float32), grid, radial)
 
 
+@functools.lru_cache(maxsize=4)
 def _blurred_white_sigma(blur_px):
     """The standard deviation of unit white noise after the Gaussian blur: the root sum of squares of the
     kernel, found by blurring an impulse the same way."""

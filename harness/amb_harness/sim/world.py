@@ -28,9 +28,9 @@ from amb_harness.sim.joint_profiles import JointProfiles
 from amb_harness.sim.kinect import KinectNoise
 from amb_harness.sim.kinect_device import draw_kinect_device
 from amb_harness.sim.model import build_model
-from amb_harness.support.realism import check_realism
 from amb_harness.sim.render import OffscreenCamera
 from amb_harness.sim.scene import SceneOptions
+from amb_harness.support.realism import check_realism
 
 
 class SimWorld:
@@ -99,10 +99,7 @@ class SimWorld:
         time_s (None: now). For scoring a frame after a run from the readings noted with it."""
         self.truth_reads += 1
         motors = np.asarray(readings, dtype=np.float64) + self._profiles.offsets
-        if self._arm is None:
-            return motors
-        return self._arm.links(motors, self._profiles.directions(self.time_s) if time_s is None
-                               else self._play_at(time_s))
+        return self._links(motors, None if self._arm is None or time_s is None else self._play_at(time_s))
 
     def _play_at(self, time_s):
         """The arm's play as it was at the frame captured at time_s (to within a microsecond)."""
@@ -215,8 +212,13 @@ class SimWorld:
         self._posed_time = self.time_s
 
     def _links_now(self):
-        motors = self._profiles.true(self.time_s)
-        return motors if self._arm is None else self._arm.links(motors, self._profiles.directions(self.time_s))
+        return self._links(self._profiles.true(self.time_s))
+
+    def _links(self, motors, play=None):
+        """The links at motor angles `motors` (true frame), the arm's play as `play` (None: as it is now)."""
+        if self._arm is None:
+            return motors
+        return self._arm.links(motors, self._profiles.directions(self.time_s) if play is None else play)
 
     def _arm_errors(self, description):
         joint_ids = [self._id(mujoco.mjtObj.mjOBJ_JOINT, joint.name) for joint in description.joints]

@@ -11,8 +11,8 @@ import os
 import pkgutil
 import sys
 
-from amb_harness.support.realism import DEFAULT_REALISM, REALISM_LEVELS
 from amb_harness.support.paths import RESULTS
+from amb_harness.support.realism import DEFAULT_REALISM, REALISM_LEVELS
 
 KINDS = {"eval": "amb_harness.evals", "bench": "amb_harness.benches"}
 

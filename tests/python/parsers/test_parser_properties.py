@@ -1,9 +1,10 @@
 """The harness's parsers of outside input (amb register's PCD, PLY and depth PNG readers, the robot
-description, the kinematic model file, the fixture loader) under Hypothesis: fed the committed inputs of
+description, the simulator's simulation.toml, the kinematic model file, the fixture loader) under Hypothesis: fed the committed inputs of
 fuzz/regressions/ (the ones the C++ fuzz targets keep, shared with them where a reader exists on both
 sides) and those inputs mutated, each either reads or is refused with its own error, in one line naming
 what is wrong; no other exception escapes."""
 import argparse
+import dataclasses
 import shutil
 import types
 
@@ -15,6 +16,7 @@ from hypothesis import strategies as st
 from amb_harness.commands.register import read_cloud
 from amb_harness.fixtures.loader import FixtureError, load_fixture
 from amb_harness.fixtures.writer import FixtureWriter
+from amb_harness.sim.arm_errors import ArmErrorsError, load_arm_error_parameters
 from amb_harness.support.model_file import ModelFileError, load_model
 from amb_harness.support.paths import ROBOTS, ROOT, robot_files
 from amb_harness.support.robot_description import RobotDescriptionError, load_robot_description
@@ -109,6 +111,14 @@ def test_a_robot_description_reads_or_is_refused(data, tmp_path):
             if not link.exists():
                 link.symlink_to(target)
     read_or_refuse(load_robot_description, RobotDescriptionError, path)
+
+
+@EXAMPLES
+@given(data=mutated([path.read_bytes() for path in sorted(ROBOTS.glob("*/simulation.toml"))]))
+def test_a_simulation_file_reads_or_is_refused(data, tmp_path):
+    (tmp_path / "simulation.toml").write_bytes(data)
+    bert = load_robot_description()
+    read_or_refuse(load_arm_error_parameters, ArmErrorsError, dataclasses.replace(bert, path=tmp_path / "bert.toml"))
 
 
 @EXAMPLES

@@ -31,14 +31,15 @@ def test_an_ideal_device_has_independent_pixels_and_no_fixed_pattern(description
     (measured, true), device = wall(description, 1.0, "ideal")
     assert device is None
     assert correlation_length_px(measured) < 1.0
-    assert fixed_pattern_rms(measured, true) < 0.2e-3
+    assert fixed_pattern_rms(*temporal_sigma(measured, true), FRAMES) < 0.2e-3
 
 
 def test_the_fixed_pattern_is_millimetres_at_1_to_2_m_and_the_devices_own(description):
     (near, near_true), device = wall(description, 1.0, "real")
     (far, far_true), same_device = wall(description, 2.0, "real")
     np.testing.assert_array_equal(device.disparity_offset_quanta, same_device.disparity_offset_quanta)
-    near_rms, far_rms = fixed_pattern_rms(near, near_true), fixed_pattern_rms(far, far_true)
+    near_rms = fixed_pattern_rms(*temporal_sigma(near, near_true), FRAMES)
+    far_rms = fixed_pattern_rms(*temporal_sigma(far, far_true), FRAMES)
     assert 0.3e-3 < near_rms < 3e-3
     assert far_rms == pytest.approx(4 * near_rms, rel=0.35)   # a disparity offset: a depth error in z^2
     (_, _), other = wall(description, 1.0, "real", seed=1)

@@ -15,8 +15,8 @@ from amb_harness.sim.box.bend_motion import BendMotion
 from amb_harness.sim.box.geometry import TOP_CAMERA_HEIGHT_M, body_name, build_box_scene
 from amb_harness.sim.kinect import KinectNoise
 from amb_harness.sim.kinect_device import draw_kinect_device
-from amb_harness.support.realism import check_realism
 from amb_harness.sim.render import OffscreenCamera
+from amb_harness.support.realism import check_realism
 from amb_harness.support.robot_description import CameraSpec
 
 # The Kinect's colour camera, for both cameras of the scene.
