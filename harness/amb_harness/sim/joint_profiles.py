@@ -83,7 +83,6 @@ class ProfileAxis:
     def __init__(self, position, time=0.0):
         self._segments = [_Segment(time, position, 0.0, 0.0, position)]
         self.target = position
-        self._direction_before = 1.0   # the way the joint last moved before the current move (none yet: +)
 
     def plan(self, time, target, speed, acceleration):
         """The segments of a move to target starting at time, without adopting them."""
@@ -99,20 +98,8 @@ class ProfileAxis:
         return segments
 
     def adopt(self, segments):
-        self._direction_before = self.direction(segments[0].start)
         self._segments = segments
         self.target = segments[-1].p
-
-    def direction(self, time):
-        """+1 or -1: the way the demand last moved at time (the side a gear's play was last taken up on)."""
-        index = self._index_at(time)
-        velocity = self._segments[index].demand_velocity(time - self._segments[index].start)
-        if velocity != 0:
-            return math.copysign(1.0, velocity)
-        for earlier in reversed(self._segments[:index]):
-            if earlier.v != 0 or earlier.a != 0:
-                return math.copysign(1.0, earlier.v if earlier.v != 0 else earlier.a)
-        return self._direction_before
 
     def sample(self, time):
         """(demand, actual angle) at time (not before the last command)."""
@@ -124,12 +111,9 @@ class ProfileAxis:
         return time >= self._segments[-1].start
 
     def _segment_at(self, time):
-        return self._segments[self._index_at(time)]
-
-    def _index_at(self, time):
-        for index in range(len(self._segments) - 1, -1, -1):
-            if time >= self._segments[index].start:
-                return index
+        for segment in reversed(self._segments):
+            if time >= segment.start:
+                return segment
         raise ValueError(f"time {time} s is before the current move started ({self._segments[0].start} s)")
 
 
@@ -175,10 +159,6 @@ class JointProfiles:
 
     def true(self, time):
         return self.measured(time) + self.offsets
-
-    def directions(self, time):
-        """Per joint, +1 or -1: the way it last moved (ProfileAxis.direction)."""
-        return np.array([axis.direction(time) for axis in self._axes])
 
     def targets(self):
         return np.array([axis.target for axis in self._axes])

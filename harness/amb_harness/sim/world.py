@@ -19,7 +19,7 @@ import numbers
 import mujoco
 import numpy as np
 
-from amb_harness.sim.arm_errors import ArmErrors, load_arm_error_parameters
+from amb_harness.sim.arm_errors import PATH_SAMPLE_S, ArmErrors, load_arm_error_parameters
 from amb_harness.sim.distractors import Distractors
 from amb_harness.sim.environment import FLOOR_Z_M, TABLE_TOP_Z_M
 from amb_harness.sim.frame import Frame, FrameTruth
@@ -68,7 +68,7 @@ class SimWorld:
         self._posed_time = self._rendered_time = None
         self._frame_index = 0
         self._arm = self._arm_errors(description) if self.realism == "real" else None
-        self._play_at_capture = {}    # capture time -> the way each joint last moved (the arm's play)
+        self._play_at_capture = {}    # capture time -> where each link was in its play
         self.truth_reads = 0
 
     # -- the robot, as its controllers see it -------------------------------------------------------
@@ -82,7 +82,11 @@ class SimWorld:
         """Moves simulated time on by dt seconds."""
         if not (isinstance(dt, numbers.Real) and math.isfinite(dt) and dt >= 0):
             raise ValueError(f"advance: dt must be a finite number of seconds >= 0, got {dt!r}")
-        self.time_s += dt
+        start, self.time_s = self.time_s, self.time_s + dt
+        if self._arm is not None and dt > 0:
+            samples = math.ceil(dt / PATH_SAMPLE_S)
+            self._arm.follow([self._profiles.true(start + dt * (i + 1) / samples) for i in range(samples)],
+                             dt / samples)
 
     def measured_positions(self):
         """What the incremental encoders read (rad): true angle - power-on offset."""
@@ -99,7 +103,7 @@ class SimWorld:
         time_s (None: now). For scoring a frame after a run from the readings noted with it."""
         self.truth_reads += 1
         motors = np.asarray(readings, dtype=np.float64) + self._profiles.offsets
-        return self._links(motors, None if self._arm is None or time_s is None else self._play_at(time_s))
+        return self._links(motors, None if time_s is None else self._play_at(time_s))
 
     def _play_at(self, time_s):
         """The arm's play as it was at the frame captured at time_s (to within a microsecond)."""
@@ -119,7 +123,7 @@ class SimWorld:
         that only looks at colour; the colour is the same either way."""
         self._render_noise_free()
         if self._arm is not None:
-            self._play_at_capture[self.time_s] = self._profiles.directions(self.time_s)
+            self._play_at_capture[self.time_s] = self._arm.play.copy()
         frame = Frame(depth_mm=self._noise.depth_mm(self._depth_noise_free) if depth else None,
                       rgb=self._noise.colour(self._rgb_noise_free), time_s=self.time_s, index=self._frame_index)
         self._frame_index += 1
@@ -215,15 +219,15 @@ class SimWorld:
         return self._links(self._profiles.true(self.time_s))
 
     def _links(self, motors, play=None):
-        """The links at motor angles `motors` (true frame), the arm's play as `play` (None: as it is now)."""
+        """The links at motor angles `motors` (true frame), each in its play at `play` (None: as it is now)."""
         if self._arm is None:
             return motors
-        return self._arm.links(motors, self._profiles.directions(self.time_s) if play is None else play)
+        return self._arm.links(motors, self._arm.play if play is None else play)
 
     def _arm_errors(self, description):
         joint_ids = [self._id(mujoco.mjtObj.mjOBJ_JOINT, joint.name) for joint in description.joints]
         return ArmErrors(self.model, load_arm_error_parameters(description), self._qpos_addresses,
-                         [self.model.jnt_dofadr[j] for j in joint_ids])
+                         [self.model.jnt_dofadr[j] for j in joint_ids], self._profiles.true(self.time_s))
 
     def _pose_of(self, body, data=None):
         if data is None:

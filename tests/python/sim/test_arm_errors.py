@@ -1,6 +1,7 @@
 """A geared arm's errors (the `real` realism level): the links sag under gravity by the joint's
 compliance and rest on one side of its play, the side gravity pulls to or, where gravity barely loads
-the joint, the side the motor last pushed from; the encoders still read the motors."""
+the joint, where the link was until the motor takes up the play and pushes it; the encoders still read
+the motors."""
 import dataclasses
 
 import numpy as np
@@ -35,9 +36,7 @@ def test_ideal_links_are_the_motors_and_real_ones_sag_by_play_and_compliance(mak
 def test_a_joint_gravity_barely_loads_rests_on_the_side_it_was_last_pushed_from(make_world, description):
     world = make_world(seed=4, realism="real")
     parameters = load_arm_error_parameters(description)
-    tau = world._arm.gravity_torques(world.true_positions())
-    light = int(np.argmin(np.abs(tau) + 1e3 * (parameters.backlash_rad == 0)))
-    assert abs(tau[light]) < parameters.preload_torque_nm
+    light = lightest_joint(world, parameters)
     home = world.measured_positions()
     links = []
     for approach in (+0.1, -0.1):   # come back to the same reading from above, then from below
@@ -50,6 +49,53 @@ def test_a_joint_gravity_barely_loads_rests_on_the_side_it_was_last_pushed_from(
         links.append(world.true_positions()[light])
     # Driven down to it, the link lags above the motor by half the play; driven up, below it.
     assert links[0] - links[1] == pytest.approx(parameters.backlash_rad[light], rel=0.05)
+
+
+def lightest_joint(world, parameters):
+    tau = world._arm.gravity_torques(world.true_positions())
+    light = int(np.argmin(np.abs(tau) + 1e3 * (parameters.backlash_rad == 0)))
+    assert abs(tau[light]) < parameters.preload_torque_nm
+    return light
+
+
+def test_a_reversing_motor_crosses_the_play_before_its_link_moves(make_world, description):
+    world = make_world(seed=4, realism="real")
+    parameters = load_arm_error_parameters(description)
+    tau = world._arm.gravity_torques(world.true_positions())
+    joint = int(np.argmax(parameters.backlash_rad * (np.abs(tau) < parameters.preload_torque_nm / 3)))
+    target = world.measured_positions()
+    target[joint] += 0.2
+    world.command(target)
+    world.advance(0.3)                       # mid-move up: the link lags half the play behind its motor
+    target[joint] -= 0.4
+    world.command(target)                    # reverse
+    offset = world.robot_truth()["homing_offsets"][joint]
+    motor_before, link_before = world.measured_positions()[joint] + offset, world.true_positions()[joint]
+    standing = 0
+    for _ in range(1000):                    # in steps of 1 ms, so each is monotone to within micro-radians
+        world.advance(1e-3)
+        motor, link = world.measured_positions()[joint] + offset, world.true_positions()[joint]
+        assert abs(link - link_before) <= abs(motor - motor_before) + 1e-5   # never a jump past its motor
+        standing += abs(motor - motor_before) > 1e-5 and abs(link - link_before) < 1e-6
+        motor_before, link_before = motor, link
+    assert standing > 10                     # the motor moved on while the link stood in the play
+    sag = world._arm.gravity_torques(world.true_positions())[joint] / parameters.stiffness_nm_per_rad[joint]
+    assert link - motor == pytest.approx(parameters.backlash_rad[joint] / 2 - sag, abs=1e-9)   # pushed down now
+
+
+def test_the_links_do_not_depend_on_the_steps_time_was_advanced_by(make_world):
+    fine, coarse = make_world(seed=5, realism="real"), make_world(seed=5, realism="real")
+    for world in (fine, coarse):
+        world.command(world.measured_positions() + 0.15)
+    for _ in range(15):
+        fine.advance(1 / 30)
+    coarse.advance(0.5)
+    for world in (fine, coarse):
+        world.command(world.measured_positions() - 0.3)
+    for _ in range(30):
+        fine.advance(1 / 30)
+    coarse.advance(1.0)
+    np.testing.assert_allclose(fine.true_positions(), coarse.true_positions(), atol=1e-5)
 
 
 def test_true_links_of_a_captured_frames_readings_are_that_frames_truth(make_world):
