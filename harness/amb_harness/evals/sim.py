@@ -3,24 +3,30 @@
 - the Kinect's depth noise on a flat wall at 0.6, 1, 2 and 3 m: each pixel's spread over NOISE_FRAMES
   frames against sigma_z(z) of Nguyen et al.; what stays from frame to frame (a real device's fixed
   pattern); the distance at which two pixels' noise stops being alike (correlation length, 1/e);
+- its lateral noise at a board's straight edge 1 m away, the board turned 0, 45 and 70 degrees: how far
+  the edge's pixels stray from a line, against sigma_L(theta) of Nguyen et al.;
 - the hand mask: the ground-truth hand mesh, posed by T_cam_hand and projected with the intrinsics by an
   independent rasteriser, against the rendered segmentation, over the 180 degree wrist turn of Sec. 4.2.3
   with distractors in view;
 - determinism: the same seed gives the same frames bit for bit, another seed other noise;
-- the joints over that episode: encoders off by exactly the hidden offset, speeds within their limits.
+- the joints over that episode: encoders off their motors by exactly the hidden offset, speeds within
+  their limits.
 """
 import numpy as np
 
-from amb_harness.metrics.depth_noise import correlation_length_px, fixed_pattern_rms, temporal_sigma
+from amb_harness.metrics.depth_noise import correlation_length_px, edge_straying_px, fixed_pattern_rms, temporal_sigma
 from amb_harness.sim import SceneOptions, SimWorld
-from amb_harness.sim.flat_wall import flat_wall_world, wall_depths_m
 from amb_harness.sim.kinect import axial_sigma_m
+from amb_harness.sim.kinect_device import lateral_sigma_px
+from amb_harness.sim.noise_targets import board_edge_columns, edge_board_world, flat_wall_world, wall_depths_m
 from amb_harness.sim.rasterise import intersection_over_union, predicted_hand_mask
 from amb_harness.support.robot_description import load_robot_description
 
 DESCRIPTION = "simulated Kinect noise, hand-mask truth, determinism and joints against their models"
 NOISE_DISTANCES_M = (0.6, 1.0, 2.0, 3.0)
 NOISE_FRAMES = 8
+LATERAL_DISTANCE_M = 1.0
+LATERAL_ANGLES_DEG = (0, 45, 70)
 WRIST_TURN_FRAMES = 36          # one every 5 degrees of the 180 degree turn
 WRIST_TURN_SPEED_RAD_S = np.pi / 6
 DETERMINISM_FRAMES = 5
@@ -44,9 +50,23 @@ def measure(options):
             lengths.append(correlation_length_px(measured))
     metrics["noise_sigma_rel_err_max"] = max(errors)
     metrics["noise_correlation_length_px"] = float(np.median(lengths)) if lengths else None
+    metrics.update(_lateral_noise(description, options.seed, options.realism))
     metrics.update(_wrist_turn(description, options.seed, options.realism))
     metrics["deterministic"] = _deterministic(description, options.seed, options.realism)
     return {"metrics": metrics, "peers": {}}
+
+
+def _lateral_noise(description, seed, realism):
+    metrics, errors = {}, []
+    for degrees in LATERAL_ANGLES_DEG:
+        with edge_board_world(description, LATERAL_DISTANCE_M, np.radians(degrees), seed=seed, realism=realism) as world:
+            straying = edge_straying_px(board_edge_columns(world, NOISE_FRAMES, LATERAL_DISTANCE_M))
+        model = float(lateral_sigma_px(np.radians(degrees)))
+        metrics[f"lateral_sigma_px_at_{degrees}deg"] = straying
+        metrics[f"lateral_sigma_model_px_at_{degrees}deg"] = model
+        errors.append(abs(straying / model - 1))
+    metrics["lateral_sigma_rel_err_max"] = max(errors)
+    return metrics
 
 
 def _wrist_turn(description, seed, realism):
@@ -72,7 +92,7 @@ def _wrist_turn(description, seed, realism):
             world.capture()
             truth = world.frame_truth()
             ious.append(intersection_over_union(predicted_hand_mask(truth, robot, description.camera), truth.hand_mask))
-            offset_errors.append(np.abs(truth.joints_true - truth.joints_measured - robot["homing_offsets"]).max())
+            offset_errors.append(np.abs(truth.motors_true - truth.joints_measured - robot["homing_offsets"]).max())
             speed_ratios.append((np.abs(truth.joints_true - previous) / dt / max_speeds).max())
             previous = truth.joints_true
     return {"mask_iou_min": min(ious), "mask_iou_mean": float(np.mean(ious)),

@@ -1,6 +1,7 @@
 """The simulated Kinect's depth errors on a flat wall, split as a real device's are: what changes from frame
 to frame (the axial noise, compared with sigma_z of Nguyen et al. 2012) and what stays (a fixed pattern),
-and how far apart two pixels' noise stops being alike."""
+and how far apart two pixels' noise stops being alike; and at a board's straight edge, how far the edge's
+pixels stray from a line (the lateral noise, as Nguyen et al. measured it)."""
 import numpy as np
 
 CORRELATION_LAGS_PX = 12
@@ -36,3 +37,12 @@ def correlation_length_px(measured):
             return lag - 1 + (previous - np.exp(-1.0)) / (previous - correlation)
         previous = correlation
     return float(CORRELATION_LAGS_PX)
+
+
+def edge_straying_px(columns):
+    """columns: frames x rows, the column of an edge's last pixel in each row of each frame. The RMS, over
+    the frames, of the columns' distances from the straight line fitted to the frame's (least squares)."""
+    rows = np.arange(columns.shape[1], dtype=np.float64)
+    design = np.column_stack([np.ones_like(rows), rows])
+    fitted, *_ = np.linalg.lstsq(design, columns.T, rcond=None)
+    return float(np.sqrt(((columns.T - design @ fitted) ** 2).mean()))

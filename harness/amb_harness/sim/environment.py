@@ -1,4 +1,5 @@
-"""The room around the robot: a table in front of it, a wall behind the hand, a floor and the lights.
+"""The room around the robot: a table in front of it, a wall behind the hand, a floor and the lights, and
+where a scene asks for one, a flat board (the target of the Kinect's lateral noise).
 
 Every surface carries a procedural texture (multi-scale value noise, the table also a checker) so that
 block-matching optical flow finds structure in every 8x8 block of the background. The textures are the
@@ -18,6 +19,7 @@ TABLE_NEAR_X_M, TABLE_FAR_X_M = 0.32, 1.3
 TABLE_HALF_WIDTH_M = 0.8
 TABLE_THICKNESS_M = 0.03
 WALL_HALF_WIDTH_M, WALL_TOP_Z_M = 3.0, 2.2
+BOARD_HALF_WIDTH_M, BOARD_HALF_HEIGHT_M = 0.3, 0.4
 
 # name: (colour at noise 0, colour at noise 1, texture repeats per metre, checker squares per side or 0)
 SURFACES = {
@@ -54,6 +56,8 @@ def add_environment(spec, scene):
     far_x = min(TABLE_FAR_X_M, wall_x - 0.02)
     if scene.table and far_x > TABLE_NEAR_X_M:
         _add_table(world, TABLE_NEAR_X_M, far_x)
+    if scene.board:
+        _add_board(world, *scene.board)
     world.add_light(name="ceiling", pos=[0.6, 0.3, 2.4], dir=[0.1, -0.1, -1.0], diffuse=[0.55, 0.55, 0.52],
                     ambient=[0.15, 0.15, 0.15], specular=[0.1, 0.1, 0.1], castshadow=False)
     world.add_light(name="window", pos=[0.0, 2.0, 1.2], dir=[0.5, -1.0, -0.4], diffuse=[0.25, 0.26, 0.3],
@@ -99,6 +103,19 @@ def value_noise(rng, size, cell):
     top = grid[i0][:, i0] * (1 - fraction) + grid[i0][:, i1] * fraction
     bottom = grid[i1][:, i0] * (1 - fraction) + grid[i1][:, i1] * fraction
     return top * (1 - fraction[:, None]) + bottom * fraction[:, None]
+
+
+def _add_board(world, x, y, z, angle):
+    """A plane (no thickness, so no side shows at its edge) whose face runs from its edge at (x, y)
+    along (sin a, cos a) (leftwards, away from the robot as a grows), facing the robot: its local z,
+    the face's normal, is -x turned by -a about z; its local x is up."""
+    along = [math.sin(angle), math.cos(angle), 0.0]
+    normal = [-math.cos(angle), math.sin(angle), 0.0]
+    quat = np.zeros(4)
+    mujoco.mju_mat2Quat(quat, np.column_stack([[0.0, 0.0, 1.0], along, normal]).ravel())
+    centre = np.array([x, y, z]) + BOARD_HALF_WIDTH_M * np.array(along)
+    world.add_geom(name="board", type=mujoco.mjtGeom.mjGEOM_PLANE, material="table_surface", pos=centre.tolist(),
+                   quat=quat.tolist(), size=[BOARD_HALF_HEIGHT_M, BOARD_HALF_WIDTH_M, 0.1], contype=0, conaffinity=0)
 
 
 def _add_table(world, near_x, far_x):

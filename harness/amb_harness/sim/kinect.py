@@ -19,7 +19,9 @@ one quantum is a depth step of s z^2 / (f_ir b) (2.9 mm at 1 m). In this order:
    millimetre are of a size and the two roundings interact.
 
 A real device (the `real` realism level, kinect_device.py) adds two things to step 3: its fixed disparity
-offset, before the Gaussian, and the Gaussian's draws correlated between neighbouring pixels.
+offset, before the Gaussian, and the Gaussian's draws correlated between neighbouring pixels; and in step
+1 it displaces a band about each edge by its lateral noise, which grows with the surface's angle, and
+drops pixels at the edges of the displaced image.
 
 Colour: every channel gets integer noise of standard deviation COLOUR_SIGMA: the count of set bits of 16
 random bits less 8, a binomial that is the Gaussian to within its rounding.
@@ -28,6 +30,8 @@ import functools
 
 import numpy as np
 from scipy.special import ndtr, ndtri
+
+from amb_harness.sim.kinect_device import LATERAL_FIELD_SHIFT_PX
 
 IR_FOCAL_PX = 580.0
 DISPARITY_STEP_PX = 1.0 / 8.0
@@ -112,11 +116,19 @@ class KinectNoise:
         quanta = np.zeros(depth_m.shape, np.float32)
         np.divide(self._scale, depth_m, out=quanta, where=depth_m > 0)
         lost = self._projector_shadow(quanta)
-        rows, cols = np.nonzero(self._edges(quanta))
-        offsets = np.rint(self._depth_rng.normal(0.0, LATERAL_JITTER_PX, size=(2, rows.size))).astype(np.intp)
+        edges, near_edges = self._edges(quanta)
+        if self._device is None:
+            rows, cols = np.nonzero(edges)
+            offsets = np.rint(self._depth_rng.normal(0.0, LATERAL_JITTER_PX, size=(2, rows.size))).astype(np.intp)
+        else:
+            shift = LATERAL_FIELD_SHIFT_PX
+            white = self._standard_normal((quanta.shape[0] + shift, quanta.shape[1] + shift))
+            rows, cols, offsets = self._device.lateral_displacements(depth_m, near_edges, white)
         jittered = quanta.copy()
         jittered[rows, cols] = quanta[np.clip(rows + offsets[0], 0, quanta.shape[0] - 1),
                                       np.clip(cols + offsets[1], 0, quanta.shape[1] - 1)]
+        if self._device is not None:       # the edges where the displaced image has them
+            rows, cols = np.nonzero(self._edges(jittered)[0])
         dropped = self._depth_rng.random(rows.size) < EDGE_DROPOUT_PROBABILITY
         lost[rows[dropped], cols[dropped]] = True
         last = len(self._millimetres_of_quanta) - 1
@@ -151,14 +163,19 @@ class KinectNoise:
     @staticmethod
     def _edges(quanta):
         """Pixels with a 4-neighbour whose depth differs by more than EDGE_JUMP_FRACTION of the nearer
-        one; in disparity that is |q_a - q_b| > EDGE_JUMP_FRACTION min(q_a, q_b) (and nothing vs something)."""
+        one; in disparity that is |q_a - q_b| > EDGE_JUMP_FRACTION min(q_a, q_b) (and nothing vs something).
+        Also those of them that are the nearer of the two (the larger disparity)."""
         edges = np.zeros(quanta.shape, bool)
-        for a, b, mark_a, mark_b in ((quanta[:-1], quanta[1:], edges[:-1], edges[1:]),
-                                     (quanta[:, :-1], quanta[:, 1:], edges[:, :-1], edges[:, 1:])):
+        near = np.zeros(quanta.shape, bool)
+        for a, b, mark_a, mark_b, near_a, near_b in (
+                (quanta[:-1], quanta[1:], edges[:-1], edges[1:], near[:-1], near[1:]),
+                (quanta[:, :-1], quanta[:, 1:], edges[:, :-1], edges[:, 1:], near[:, :-1], near[:, 1:])):
             jump = np.abs(a - b) > np.float32(EDGE_JUMP_FRACTION) * np.minimum(a, b)
             mark_a |= jump
             mark_b |= jump
-        return edges
+            near_a |= jump & (a > b)
+            near_b |= jump & (b > a)
+        return edges, near
 
     def _projector_shadow(self, quanta):
         """Pixels that pixels to their right in the row hide from the projector (see the module's notes)."""

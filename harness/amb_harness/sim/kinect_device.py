@@ -11,23 +11,43 @@ seed (the `real` realism level).
   coarse grid (DISTORTION_GRID cells) of DISTORTION_SIGMA_QUANTA, bicubically interpolated, plus a radial
   term that grows towards the corners. An offset of q quanta is a depth error of about q s z^2 / (f b):
   0.35 quanta is 1 mm at 1 m and 4 mm at 2 m.
+- Lateral noise that grows with the surface's angle (Nguyen et al. 2012): where an edge's pixels sit
+  strays from the true edge by sigma_L(theta) = 0.8 + 0.035 theta / (pi/2 - theta) pixels, theta the
+  angle between the nearer surface's normal and the ray. Every pixel within LATERAL_BAND_PX of a
+  nearer surface's edge takes the disparity of the pixel a displacement away, the displacement
+  LATERAL_SCALE sigma_L(theta) times a correlated unit field (the same window matching displaces its
+  neighbours alike), rounded and kept within the band. LATERAL_SCALE is calibrated so that the edge of a
+  board at 1 m, as eval sim measures it (drop-outs and whole pixels included), strays by sigma_L.
 """
 import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.ndimage import gaussian_filter, zoom
+from scipy.ndimage import gaussian_filter, maximum_filter, zoom
 
 CORRELATION_BLUR_PX = 2.0
 BLUR_TRUNCATE = 3.0
 DISTORTION_GRID = (4, 5)             # rows x columns of the coarse offset grid
 DISTORTION_SIGMA_QUANTA = 0.35
 RADIAL_SIGMA_QUANTA = 0.25           # the radial term's size at the image corners
+LATERAL_BAND_PX = 3
+LATERAL_SCALE = 0.8
+LATERAL_MAX_ANGLE_RAD = math.radians(85.0)   # sigma_L grows without bound towards grazing
+LATERAL_FIELD_SHIFT_PX = 16          # the y displacement is the x field shifted this far: independent of it
+
+
+def lateral_sigma_px(theta):
+    """Nguyen et al. (2012): the Kinect's lateral noise (pixels) at a surface angle theta (rad)."""
+    theta = np.minimum(theta, LATERAL_MAX_ANGLE_RAD)
+    return 0.8 + 0.035 * theta / (np.pi / 2 - theta)
 
 
 @dataclass(frozen=True)
 class KinectDevice:
-    """A drawn device: the blur that correlates its noise, and its fixed disparity offset (quanta, per pixel)."""
+    """A drawn device of a camera (a CameraSpec): the blur that correlates its noise, and its fixed
+    disparity offset (quanta, per pixel)."""
+    camera: object
     correlation_blur_px: float
     disparity_offset_quanta: np.ndarray
     distortion_grid_quanta: np.ndarray
@@ -43,6 +63,46 @@ class KinectDevice:
         field = gaussian_filter(white, self.correlation_blur_px, mode="reflect", truncate=BLUR_TRUNCATE)
         field *= np.float32(1.0 / _blurred_white_sigma(self.correlation_blur_px))
         return field
+
+    def lateral_displacements(self, depth_m, near_edges, white):
+        """The pixels within LATERAL_BAND_PX of a nearer surface's edge (near_edges, a boolean image) and
+        their whole-pixel displacements (rows, columns, and a 2 x n array of row and column offsets), from
+        white, unit white noise LATERAL_FIELD_SHIFT_PX larger than the image each way."""
+        # 1 + the angle at the edges, 0 elsewhere: one maximum filter finds the band and its largest angle.
+        marked = np.zeros(depth_m.shape, np.float32)
+        marked[near_edges] = 1.0 + self._surface_angles(depth_m, *np.nonzero(near_edges))
+        marked = maximum_filter(marked, size=2 * LATERAL_BAND_PX + 1)
+        rows, cols = np.nonzero(marked)
+        sigma = LATERAL_SCALE * lateral_sigma_px(marked[rows, cols] - 1.0)
+        field = self.correlated(white)
+        shift = LATERAL_FIELD_SHIFT_PX
+        offsets = np.stack([field[rows + shift, cols], field[rows, cols + shift]]) * sigma
+        offsets = np.clip(np.rint(offsets), -LATERAL_BAND_PX, LATERAL_BAND_PX).astype(np.intp)
+        return rows, cols, offsets
+
+    def _surface_angles(self, depth_m, rows, cols):
+        """The angle (rad) between the surface's normal and the ray at pixels (rows, cols), the normal from
+        the back-projected neighbours on the side that is not across a depth jump (the gentler slope)."""
+        camera = self.camera
+        height, width = depth_m.shape
+        z = depth_m[rows, cols]
+
+        def slope(before, after):
+            steps = np.stack([z - before, after - z])
+            steps = np.where(np.stack([before, after]) > 0, steps, np.inf)
+            gentler = np.argmin(np.abs(steps), axis=0)
+            chosen = np.take_along_axis(steps, gentler[None], axis=0)[0]
+            return np.where(np.isfinite(chosen), chosen, 0.0)
+
+        dz_u = slope(depth_m[rows, np.maximum(cols - 1, 0)], depth_m[rows, np.minimum(cols + 1, width - 1)])
+        dz_v = slope(depth_m[np.maximum(rows - 1, 0), cols], depth_m[np.minimum(rows + 1, height - 1), cols])
+        x, y = (cols - camera.cx) / camera.fx, (rows - camera.cy) / camera.fy
+        along_u = np.stack([(z + (cols - camera.cx) * dz_u) / camera.fx, y * dz_u, dz_u])
+        along_v = np.stack([x * dz_v, (z + (rows - camera.cy) * dz_v) / camera.fy, dz_v])
+        normal = np.cross(along_u, along_v, axis=0)
+        ray = np.stack([x, y, np.ones_like(x)])
+        cosine = np.abs((normal * ray).sum(axis=0)) / (np.linalg.norm(normal, axis=0) * np.linalg.norm(ray, axis=0))
+        return np.arccos(np.clip(cosine, 0.0, 1.0))
 
     def truth(self):
         """What was drawn, for a fixture's truth."""
@@ -60,7 +120,7 @@ def draw_kinect_device(camera, rng):
     v, u = np.mgrid[0:camera.height, 0:camera.width]
     r2 = ((u - camera.cx) / camera.cx) ** 2 + ((v - camera.cy) / camera.cy) ** 2   # 2 at the corners
     offset = offset + radial * r2 / 2.0
-    return KinectDevice(CORRELATION_BLUR_PX, offset.astype(np.float32), grid, radial)
+    return KinectDevice(camera, CORRELATION_BLUR_PX, offset.astype(np.float32), grid, radial)
 
 
 @functools.lru_cache(maxsize=4)

@@ -147,6 +147,7 @@ class SimWorld:
         return FrameTruth(time_s=self.time_s, T_cam_hand=T_cam_hand, T_base_cam=T_base_cam,
                           hand_mask=self._camera.segment(self.data, self._hand_geoms),
                           joints_true=self._links_now(), joints_measured=measured,
+                          motors_true=self._profiles.true(self.time_s),
                           depth_noise_free_m=self._depth_noise_free.copy())
 
     def robot_truth(self):

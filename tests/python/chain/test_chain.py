@@ -4,7 +4,6 @@ each end with a clear error, no joint outside its limits and the earlier layers'
 import json
 import shutil
 
-import numpy as np
 import pytest
 
 pytest.importorskip("mujoco")

@@ -10,6 +10,10 @@ from amb_harness.sim import SceneOptions, SimWorld
     (dict(distractors="pendulum"), "must be a sequence of names"),
     (dict(distractors=("pendulum", "pendulum")), "names one twice"),
     (dict(wall_distance_m=0.1), r"wall_distance_m: must be in \[0.3, 10\] m, got 0.1"),
+    (dict(board=(1.0, 0.0, 0.5)), r"board: must be \(\) or \(x, y, z, angle_rad\)"),
+    (dict(board=(1.0, 0.0, 0.5, 2.0)), r"with \|angle\| < pi/2, got \(1.0, 0.0, 0.5, 2.0\)"),
+    (dict(board=(1.0, float("nan"), 0.5, 0.0)), r"board: must be"),
+    (dict(board=1.0), r"board: must be"),
     (dict(flicker="yes"), "must be true or false"),
 ])
 def test_bad_scene_options_are_refused(options, message):

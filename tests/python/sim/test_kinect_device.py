@@ -1,12 +1,14 @@
 """A real Kinect's own depth errors (the `real` realism level): the per-pixel noise keeps sigma_z, is
 correlated over about four pixels, and a fixed pattern of a few millimetres stays from frame to frame,
-drawn per device from the world's seed."""
+drawn per device from the world's seed; an edge's pixels stray from it by the lateral noise of Nguyen
+et al., which grows with the surface's angle."""
 import numpy as np
 import pytest
 
-from amb_harness.metrics.depth_noise import correlation_length_px, fixed_pattern_rms, temporal_sigma
-from amb_harness.sim.flat_wall import flat_wall_world, wall_depths_m
+from amb_harness.metrics.depth_noise import correlation_length_px, edge_straying_px, fixed_pattern_rms, temporal_sigma
 from amb_harness.sim.kinect import axial_sigma_m
+from amb_harness.sim.kinect_device import lateral_sigma_px
+from amb_harness.sim.noise_targets import board_edge_columns, edge_board_world, flat_wall_world, wall_depths_m
 
 FRAMES = 6
 
@@ -44,3 +46,31 @@ def test_the_fixed_pattern_is_millimetres_at_1_to_2_m_and_the_devices_own(descri
     assert far_rms == pytest.approx(4 * near_rms, rel=0.35)   # a disparity offset: a depth error in z^2
     (_, _), other = wall(description, 1.0, "real", seed=1)
     assert not np.allclose(other.disparity_offset_quanta, device.disparity_offset_quanta)
+
+
+@pytest.mark.parametrize("degrees", [0, 70])
+def test_an_edge_strays_by_the_lateral_noise_of_its_surfaces_angle(description, degrees):
+    with edge_board_world(description, 1.0, np.radians(degrees), realism="real") as world:
+        columns = board_edge_columns(world, FRAMES, 1.0)
+        true_columns = board_edge_columns_of(world.frame_truth().depth_noise_free_m)
+    assert np.abs(columns.mean(axis=0) - true_columns).mean() < 1.0   # about the true edge
+    assert edge_straying_px(columns) == pytest.approx(float(lateral_sigma_px(np.radians(degrees))), rel=0.2)
+
+
+def test_the_surface_angle_is_that_of_the_nearer_surface_at_an_edge(description):
+    with edge_board_world(description, 1.0, np.radians(60), realism="real") as world:
+        depth = world.frame_truth().depth_noise_free_m
+        centre = world.description.camera.width // 2
+        row = np.arange(200, 280)
+        last = np.array([centre - 40 + np.flatnonzero(depth[r, centre - 40:centre + 40] < 1.5).max() for r in row])
+        angles = world.kinect_device._surface_angles(depth, row, last)
+    np.testing.assert_allclose(np.degrees(angles), 60.0, atol=1.0)
+
+
+def board_edge_columns_of(depth_m):
+    """The noise-free edge: per row of the measured band, the board's last pixel (depth nearer than 1.5 m)."""
+    from amb_harness.sim.noise_targets import EDGE_ROWS, EDGE_SEARCH_PX
+    centre = depth_m.shape[1] // 2
+    window = depth_m[EDGE_ROWS, centre - EDGE_SEARCH_PX:centre + EDGE_SEARCH_PX]
+    board = (window > 0) & (window < 1.5)
+    return centre - EDGE_SEARCH_PX - 1 + np.argmin(board, axis=1)

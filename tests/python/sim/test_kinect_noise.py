@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from amb_harness.sim import SimWorld
-from amb_harness.sim.flat_wall import flat_wall_world, wall_depths_m
 from amb_harness.sim.kinect import COLOUR_SIGMA, EDGE_DROPOUT_PROBABILITY, axial_sigma_m
+from amb_harness.sim.noise_targets import flat_wall_world, wall_depths_m
 
 
 @pytest.fixture
