@@ -18,6 +18,9 @@ seed (the `real` realism level).
   LATERAL_SCALE sigma_L(theta) times a correlated unit field (the same window matching displaces its
   neighbours alike), rounded and kept within the band. LATERAL_SCALE is calibrated so that the edge of a
   board at 1 m, as eval sim measures it (drop-outs and whole pixels included), strays by sigma_L.
+- Colour registered to depth only to within a few pixels: colour pixel (u, v) shows what depth pixel
+  (u + du, v + dv) sees, (du, dv) drawn among the whole-pixel offsets 1 to COLOUR_OFFSET_MAX_PX long
+  (render.py renders it).
 """
 import functools
 import math
@@ -34,6 +37,7 @@ RADIAL_SIGMA_QUANTA = 0.25           # the radial term's size at the image corne
 LATERAL_BAND_PX = 3
 LATERAL_SCALE = 0.8
 LATERAL_MAX_ANGLE_RAD = math.radians(85.0)   # sigma_L grows without bound towards grazing
+COLOUR_OFFSET_MAX_PX = 3
 LATERAL_FIELD_SHIFT_PX = 16          # the y displacement is the x field shifted this far: independent of it
 
 
@@ -52,6 +56,7 @@ class KinectDevice:
     disparity_offset_quanta: np.ndarray
     distortion_grid_quanta: np.ndarray
     radial_quanta: float
+    colour_offset_px: tuple
 
     @property
     def correlation_length_px(self):
@@ -108,7 +113,7 @@ class KinectDevice:
         """What was drawn, for a fixture's truth."""
         return {"correlation_length_px": self.correlation_length_px,
                 "distortion_grid_quanta": self.distortion_grid_quanta.tolist(),
-                "radial_quanta": self.radial_quanta}
+                "radial_quanta": self.radial_quanta, "colour_offset_px": list(self.colour_offset_px)}
 
 
 def draw_kinect_device(camera, rng):
@@ -120,7 +125,10 @@ def draw_kinect_device(camera, rng):
     v, u = np.mgrid[0:camera.height, 0:camera.width]
     r2 = ((u - camera.cx) / camera.cx) ** 2 + ((v - camera.cy) / camera.cy) ** 2   # 2 at the corners
     offset = offset + radial * r2 / 2.0
-    return KinectDevice(camera, CORRELATION_BLUR_PX, offset.astype(np.float32), grid, radial)
+    reach = np.arange(-COLOUR_OFFSET_MAX_PX, COLOUR_OFFSET_MAX_PX + 1)
+    offsets = [(du, dv) for du in reach for dv in reach if 1 <= math.hypot(du, dv) <= COLOUR_OFFSET_MAX_PX]
+    colour_offset = tuple(int(d) for d in offsets[rng.integers(len(offsets))])
+    return KinectDevice(camera, CORRELATION_BLUR_PX, offset.astype(np.float32), grid, radial, colour_offset)
 
 
 @functools.lru_cache(maxsize=4)

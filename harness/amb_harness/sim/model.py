@@ -1,18 +1,18 @@
 """The MuJoCo model of a simulated world: the robot of a description, its hand meshes, the room and the
 distractors, with rendering set up for the description's camera."""
-import math
-
 import mujoco
 
 from amb_harness.sim.environment import add_environment
 from amb_harness.sim.hand_mesh import add_hand_meshes
+from amb_harness.sim.render import camera_field_of_view
 
 NEAR_M, FAR_M, EXTENT_M = 0.05, 12.0, 4.0
 
 
-def build_model(description, scene, distractors):
+def build_model(description, scene, distractors, render_margin_px=0):
     """Compiles the robot MJCF with the generated hand (when its hand body has no geoms), the environment
-    of scene and the given Distractors. Returns (model, name of the MuJoCo camera)."""
+    of scene and the given Distractors, its camera rendering render_margin_px beyond the image on every
+    side (render.py). Returns (model, name of the MuJoCo camera)."""
     spec = mujoco.MjSpec.from_file(str(description.model_path))
     for key in list(spec.keys):     # keyframes describe the robot alone; the world sets its joints itself
         spec.delete(key)
@@ -21,9 +21,7 @@ def build_model(description, scene, distractors):
     camera = _camera_of(spec, description)
     intrinsics = description.camera
     _check_intrinsics(intrinsics)
-    camera.fovy = math.degrees(2.0 * math.atan(0.5 * intrinsics.height / intrinsics.fy))
-    spec.visual.global_.offwidth = intrinsics.width
-    spec.visual.global_.offheight = intrinsics.height
+    camera.fovy = camera_field_of_view(spec, intrinsics, render_margin_px)
     spec.visual.quality.shadowsize = 0      # software rendering: no shadows, no multisampling
     spec.visual.quality.offsamples = 0
     spec.stat.extent = EXTENT_M

@@ -3,7 +3,14 @@
 One pass gives colour and depth together; a second, on demand, gives a segmentation by geom. The GL
 context, MuJoCo's render context and the read-back buffers are made once and reused for every frame.
 Depth is the distance along the optical axis (z of the camera frame) in metres, 0 where nothing is.
+
+A real Kinect's colour is registered to its depth only to within a few pixels: with colour_offset_px
+(du, dv), colour pixel (u, v) shows what depth pixel (u + du, v + dv) sees. The camera then renders a
+margin of max(|du|, |dv|) pixels about the image, with the same focal length (model.py and the box
+world set the MuJoCo camera's field of view for the larger image, camera_field_of_view), and crops the
+depth (and the segmentation) from its middle and the colour from the offset window.
 """
+import math
 import weakref
 
 import mujoco
@@ -13,9 +20,27 @@ from mujoco.egl import GLContext
 MAX_GEOMS = 2000
 
 
+def render_margin_px(colour_offset_px):
+    """The margin about the image that a colour offset needs rendered."""
+    return max(abs(int(colour_offset_px[0])), abs(int(colour_offset_px[1])))
+
+
+def camera_field_of_view(spec, intrinsics, margin_px):
+    """The vertical field of view (degrees) of a MuJoCo camera of intrinsics (a symmetric pinhole) that
+    renders margin_px more on every side; and the offscreen buffer of spec made big enough for it."""
+    spec.visual.global_.offwidth = intrinsics.width + 2 * margin_px
+    spec.visual.global_.offheight = intrinsics.height + 2 * margin_px
+    return math.degrees(2.0 * math.atan(0.5 * (intrinsics.height + 2 * margin_px) / intrinsics.fy))
+
+
 class OffscreenCamera:
-    def __init__(self, model, camera_name, width, height):
+    def __init__(self, model, camera_name, width, height, colour_offset_px=(0, 0)):
         self.width, self.height = width, height
+        margin = render_margin_px(colour_offset_px)
+        du, dv = (int(d) for d in colour_offset_px)
+        self._depth_window = (slice(margin, margin + height), slice(margin, margin + width))
+        self._colour_window = (slice(margin + dv, margin + dv + height), slice(margin + du, margin + du + width))
+        width, height = width + 2 * margin, height + 2 * margin
         self._model = model
         self._gl = GLContext(width, height)
         self._gl.make_current()
@@ -43,9 +68,9 @@ class OffscreenCamera:
                                mujoco.mjtCatBit.mjCAT_ALL, self._scene)
         mujoco.mjr_render(self._viewport, self._scene, self._context)
         mujoco.mjr_readPixels(self._rgb_upside_down, self._depth_upside_down, self._viewport, self._context)
-        rgb_out[...] = self._rgb_upside_down[::-1]
+        rgb_out[...] = self._rgb_upside_down[::-1][self._colour_window]
         # Reversed z: buffer value b = near (far - z) / (z (far - near)), so z = near far / (near + b (far - near)).
-        buffer = self._depth_upside_down[::-1]
+        buffer = self._depth_upside_down[::-1][self._depth_window]
         np.multiply(buffer, np.float32(self._far - self._near), out=depth_out)
         depth_out += np.float32(self._near)
         np.divide(np.float32(self._near * self._far), depth_out, out=depth_out)
@@ -68,7 +93,7 @@ class OffscreenCamera:
         segment_ids = [self._scene.geoms[i].segid + 1 for i in range(self._scene.ngeom)
                        if self._scene.geoms[i].objtype == mujoco.mjtObj.mjOBJ_GEOM
                        and self._scene.geoms[i].objid in wanted]
-        image = self._rgb_upside_down[::-1].astype(np.int32)
+        image = self._rgb_upside_down[::-1][self._depth_window].astype(np.int32)
         ids = image[..., 0] | (image[..., 1] << 8) | (image[..., 2] << 16)
         return np.isin(ids, segment_ids)
 

@@ -28,7 +28,7 @@ from amb_harness.sim.joint_profiles import JointProfiles
 from amb_harness.sim.kinect import KinectNoise
 from amb_harness.sim.kinect_device import draw_kinect_device
 from amb_harness.sim.model import build_model
-from amb_harness.sim.render import OffscreenCamera
+from amb_harness.sim.render import OffscreenCamera, render_margin_px
 from amb_harness.sim.scene import SceneOptions
 from amb_harness.support.realism import check_realism
 
@@ -49,7 +49,11 @@ class SimWorld:
         self.time_s = 0.0
         self._profiles = JointProfiles(description.joints, start, offsets)
         self._distractors = Distractors(self.scene, np.random.default_rng(distractor_seed), TABLE_TOP_Z_M, FLOOR_Z_M)
-        self.model, camera_name = build_model(description, self.scene, self._distractors)
+        camera = description.camera
+        self.kinect_device = (draw_kinect_device(camera, np.random.default_rng(device_seed))
+                              if self.realism == "real" else None)
+        colour_offset = self.kinect_device.colour_offset_px if self.kinect_device is not None else (0, 0)
+        self.model, camera_name = build_model(description, self.scene, self._distractors, render_margin_px(colour_offset))
         self._distractors.bind(self.model)
         self.data = mujoco.MjData(self.model)
         self._qpos_addresses = [self.model.jnt_qposadr[self._id(mujoco.mjtObj.mjOBJ_JOINT, joint.name)]
@@ -57,10 +61,7 @@ class SimWorld:
         self._hand_body = self._id(mujoco.mjtObj.mjOBJ_BODY, description.hand_body)
         self._camera_body = self._id(mujoco.mjtObj.mjOBJ_BODY, description.camera_body)
         self._hand_geoms = np.flatnonzero(self.model.geom_bodyid == self._hand_body)
-        camera = description.camera
-        self._camera = OffscreenCamera(self.model, camera_name, camera.width, camera.height)
-        self.kinect_device = (draw_kinect_device(camera, np.random.default_rng(device_seed))
-                              if self.realism == "real" else None)
+        self._camera = OffscreenCamera(self.model, camera_name, camera.width, camera.height, colour_offset)
         self._noise = KinectNoise(camera, np.random.default_rng(depth_seed), np.random.default_rng(colour_seed),
                                   self.kinect_device)
         self._rgb_noise_free = np.empty((camera.height, camera.width, 3), np.uint8)
@@ -68,7 +69,7 @@ class SimWorld:
         self._posed_time = self._rendered_time = None
         self._frame_index = 0
         self._arm = self._arm_errors(description) if self.realism == "real" else None
-        self._play_at_capture = {}    # capture time -> where each link was in its play
+        self._offsets_at_capture = {}    # capture time -> each link's angle less its motor's (the arm's errors)
         self.truth_reads = 0
 
     # -- the robot, as its controllers see it -------------------------------------------------------
@@ -99,18 +100,17 @@ class SimWorld:
 
     def true_links(self, readings, time_s=None):
         """The links' true angles when the encoders read `readings`: readings + the homing offsets, and at
-        `real` the arm's play and deflection on top, the play on the side it was at the frame captured at
-        time_s (None: now). For scoring a frame after a run from the readings noted with it."""
+        `real` the arm's play and deflection on top, as they were at the frame captured at time_s (None: now). For scoring a frame after a run from the readings noted with it."""
         self.truth_reads += 1
         motors = np.asarray(readings, dtype=np.float64) + self._profiles.offsets
-        return self._links(motors, None if time_s is None else self._play_at(time_s))
+        return self._links(motors, None if time_s is None else self._offsets_at(time_s))
 
-    def _play_at(self, time_s):
-        """The arm's play as it was at the frame captured at time_s (to within a microsecond)."""
-        nearest = min(self._play_at_capture, key=lambda t: abs(t - time_s), default=None)
+    def _offsets_at(self, time_s):
+        """The arm's errors as they were at the frame captured at time_s (to within a microsecond)."""
+        nearest = min(self._offsets_at_capture, key=lambda t: abs(t - time_s), default=None)
         if nearest is None or abs(nearest - time_s) > 1e-6:
             raise ValueError(f"true_links: no frame was captured at {time_s} s")
-        return self._play_at_capture[nearest]
+        return self._offsets_at_capture[nearest]
 
     def is_settled(self):
         """Every joint has reached its target and stopped."""
@@ -123,7 +123,7 @@ class SimWorld:
         that only looks at colour; the colour is the same either way."""
         self._render_noise_free()
         if self._arm is not None:
-            self._play_at_capture[self.time_s] = self._arm.play.copy()
+            self._offsets_at_capture[self.time_s] = self._arm.offsets
         frame = Frame(depth_mm=self._noise.depth_mm(self._depth_noise_free) if depth else None,
                       rgb=self._noise.colour(self._rgb_noise_free), time_s=self.time_s, index=self._frame_index)
         self._frame_index += 1
@@ -219,11 +219,11 @@ class SimWorld:
     def _links_now(self):
         return self._links(self._profiles.true(self.time_s))
 
-    def _links(self, motors, play=None):
-        """The links at motor angles `motors` (true frame), each in its play at `play` (None: as it is now)."""
+    def _links(self, motors, offsets=None):
+        """The links at motor angles `motors` (true frame) with the arm's errors `offsets` (None: as they are now)."""
         if self._arm is None:
             return motors
-        return self._arm.links(motors, self._arm.play if play is None else play)
+        return motors + (self._arm.offsets if offsets is None else offsets)
 
     def _arm_errors(self, description):
         joint_ids = [self._id(mujoco.mjtObj.mjOBJ_JOINT, joint.name) for joint in description.joints]

@@ -11,9 +11,10 @@ from amb_harness.sim.arm_errors import ArmErrorsError, load_arm_error_parameters
 
 
 def settle(world):
+    """Until the motors reach their targets, and then the links stop ringing."""
     while not world.is_settled():
         world.advance(0.05)
-    world.advance(0.2)
+    world.advance(5.0)
 
 
 def test_ideal_links_are_the_motors_and_real_ones_sag_by_play_and_compliance(make_world, description):
@@ -70,17 +71,47 @@ def test_a_reversing_motor_crosses_the_play_before_its_link_moves(make_world, de
     target[joint] -= 0.4
     world.command(target)                    # reverse
     offset = world.robot_truth()["homing_offsets"][joint]
-    motor_before, link_before = world.measured_positions()[joint] + offset, world.true_positions()[joint]
+
+    def motor_and_gear():                    # the gear's output: the motor and the link's place in the play
+        motor = world.measured_positions()[joint] + offset
+        return motor, motor + world._arm._play[joint]
+
+    motor_before, gear_before = motor_and_gear()
     standing = 0
     for _ in range(1000):                    # in steps of 1 ms, so each is monotone to within micro-radians
         world.advance(1e-3)
-        motor, link = world.measured_positions()[joint] + offset, world.true_positions()[joint]
-        assert abs(link - link_before) <= abs(motor - motor_before) + 1e-5   # never a jump past its motor
-        standing += abs(motor - motor_before) > 1e-5 and abs(link - link_before) < 1e-6
-        motor_before, link_before = motor, link
+        motor, gear = motor_and_gear()
+        assert abs(gear - gear_before) <= abs(motor - motor_before) + 1e-9   # never a jump past its motor
+        standing += abs(motor - motor_before) > 1e-5 and abs(gear - gear_before) < 1e-9
+        motor_before, gear_before = motor, gear
     assert standing > 10                     # the motor moved on while the link stood in the play
-    sag = world._arm.gravity_torques(world.true_positions())[joint] / parameters.stiffness_nm_per_rad[joint]
-    assert link - motor == pytest.approx(parameters.backlash_rad[joint] / 2 - sag, abs=1e-9)   # pushed down now
+    assert gear - motor == pytest.approx(parameters.backlash_rad[joint] / 2, abs=1e-12)   # pushed down now
+
+
+def test_a_link_rings_after_a_move_and_dies_away_to_its_sag(make_world, description):
+    world = make_world(seed=3, realism="real")
+    parameters = load_arm_error_parameters(description)
+    shoulder = description.joint_names.index("shoulder_flexion")
+    target = world.measured_positions()
+    target[shoulder] += 0.1
+    world.command(target)
+    while not world.is_settled():
+        world.advance(0.01)
+    deflections = []
+    for _ in range(300):                     # 3 s after the EPOS would say the target is reached
+        world.advance(0.01)
+        deflections.append(world._arm._deflection[shoulder])
+    deflections = np.array(deflections)
+    links = world.true_positions()
+    sag = -world._arm.gravity_torques(links)[shoulder] / parameters.stiffness_nm_per_rad[shoulder]
+    first, last = np.ptp(deflections[:50]), np.ptp(deflections[-50:])
+    assert first > 1e-3                       # it rings by a milliradian or more after stopping
+    assert last < first / 5                   # and dies away
+    assert deflections[-1] == pytest.approx(sag, abs=max(last, 1e-6))
+    # at about the joint's natural frequency sqrt(k / I)
+    crossings = np.flatnonzero(np.diff(np.sign(deflections[:100] - deflections[-1])) != 0)
+    period = 2 * np.mean(np.diff(crossings)) * 0.01
+    assert 0.1 < period < 0.5
 
 
 def test_the_links_do_not_depend_on_the_steps_time_was_advanced_by(make_world):
@@ -115,9 +146,11 @@ def test_true_links_of_a_captured_frames_readings_are_that_frames_truth(make_wor
 
 @pytest.mark.parametrize("text, message", [
     ('[arm]\npreload_torque_nm = -1\n', "arm.preload_torque_nm: expected a number >= 0"),
-    ('[arm]\npreload_torque_nm = 0.3\n', "joint neck_pan: missing"),
-    ('[arm]\npreload_torque_nm = 0.3\n[[joint]]\nname = "neck_pan"\nbacklash_rad = 0.01\nstiffness_nm_per_rad = 0\n',
-     "joint neck_pan: stiffness_nm_per_rad: expected a number > 0"),
+    ('[arm]\npreload_torque_nm = 0.3\n', "arm.damping_ratio: expected a number > 0"),
+    ('[arm]\npreload_torque_nm = 0.3\ndamping_ratio = 1.5\n', "arm.damping_ratio: expected a number below 1"),
+    ('[arm]\npreload_torque_nm = 0.3\ndamping_ratio = 0.03\n', "joint neck_pan: missing"),
+    ('[arm]\npreload_torque_nm = 0.3\ndamping_ratio = 0.03\n[[joint]]\nname = "neck_pan"\nbacklash_rad = 0.01\n'
+     'stiffness_nm_per_rad = 0\n', "joint neck_pan: stiffness_nm_per_rad: expected a number > 0"),
     ('[arm\n', "not valid TOML"),
 ])
 def test_a_bad_simulation_file_is_named_with_its_key(tmp_path, description, text, message):

@@ -74,3 +74,24 @@ def board_edge_columns_of(depth_m):
     window = depth_m[EDGE_ROWS, centre - EDGE_SEARCH_PX:centre + EDGE_SEARCH_PX]
     board = (window > 0) & (window < 1.5)
     return centre - EDGE_SEARCH_PX - 1 + np.argmin(board, axis=1)
+
+
+def test_the_colour_is_registered_to_the_depth_only_to_within_its_drawn_offset(description):
+    # The board (the table's brown) against the wall: its right edge gives the offset across, its top edge
+    # the offset down, in depth and in colour alike.
+    with edge_board_world(description, 1.0, 0.0, realism="real") as world:
+        rgb, depth = world.render_noise_free()
+        du, dv = world.kinect_device.colour_offset_px
+    assert 1 <= np.hypot(du, dv) <= 3
+    board_depth = (depth > 0) & (depth < 1.5)
+    board_colour = rgb[..., 0].astype(int) - rgb[..., 2].astype(int) > 65
+    rows, columns = slice(150, 330), slice(100, 300)
+
+    def last_across(mask):            # per row, the board's last column
+        return np.median([np.flatnonzero(row).max() for row in mask[rows]])
+
+    def first_down(mask):             # per column, the board's first row
+        return np.median([np.flatnonzero(column).min() for column in mask[:, columns].T])
+
+    assert last_across(board_depth) - last_across(board_colour) == du
+    assert first_down(board_depth) - first_down(board_colour) == dv

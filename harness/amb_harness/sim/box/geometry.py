@@ -13,6 +13,7 @@ import mujoco
 import numpy as np
 
 from amb_harness.sim.box.faces import face_tree, triangles
+from amb_harness.sim.render import camera_field_of_view
 
 THICKNESS_M = 0.002
 CARDBOARD_DENSITY = 700.0            # kg/m^3: 1.4 kg/m^2 at 2 mm
@@ -82,15 +83,14 @@ def _add_crease(body, fold, rgba):
                   rgba=rgba, material="matte", contype=0, conaffinity=0, mass=0.0)
 
 
-def build_box_scene(design, camera):
+def build_box_scene(design, camera, render_margin_px=0):
     """The compiled model of the scene with the box of `design` (faces as face_tree gives them) and the
-    cameras of intrinsics `camera` (a symmetric pinhole: fx == fy, principal point at the centre)."""
+    cameras of intrinsics `camera` (a symmetric pinhole: fx == fy, principal point at the centre),
+    rendering render_margin_px beyond the image on every side (render.py)."""
     tree = face_tree(design)
     spec = mujoco.MjSpec()
     spec.option.timestep = TIMESTEP_S
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
-    spec.visual.global_.offwidth = camera.width
-    spec.visual.global_.offheight = camera.height
     spec.visual.quality.shadowsize = 0
     spec.visual.quality.offsamples = 0
     spec.stat.extent = 2.0
@@ -108,7 +108,7 @@ def build_box_scene(design, camera):
                     specular=[0.0, 0.0, 0.0], castshadow=False)
     world.add_light(name="side", type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, pos=[0.0, 0.0, 2.0],
                     dir=[-0.6, 0.8, -0.5], diffuse=[0.25, 0.25, 0.25], specular=[0.0, 0.0, 0.0], castshadow=False)
-    fovy = math.degrees(2.0 * math.atan(0.5 * camera.height / camera.fy))
+    fovy = camera_field_of_view(spec, camera, render_margin_px)
     front_position, front_target = FRONT_CAMERA
     world.add_camera(name="front", pos=list(front_position), quat=look_at_quat(front_position, front_target).tolist(),
                      fovy=fovy)

@@ -15,7 +15,7 @@ from amb_harness.sim.box.bend_motion import BendMotion
 from amb_harness.sim.box.geometry import TOP_CAMERA_HEIGHT_M, body_name, build_box_scene
 from amb_harness.sim.kinect import KinectNoise
 from amb_harness.sim.kinect_device import draw_kinect_device
-from amb_harness.sim.render import OffscreenCamera
+from amb_harness.sim.render import OffscreenCamera, render_margin_px
 from amb_harness.support.realism import check_realism
 from amb_harness.support.robot_description import CameraSpec
 
@@ -37,18 +37,21 @@ def _pose(rotation, position):
 
 class BoxWorld:
     def __init__(self, design, seed=0, camera=KINECT_COLOUR, realism="ideal"):
-        """realism: a level of support/realism.py (`real` adds a real Kinect's depth errors)."""
+        """realism: a level of support/realism.py (`real` adds a real Kinect's depth errors and its colour's
+        misregistration)."""
         self.design, self.camera = design, camera
-        self.model, self.tree = build_box_scene(design, camera)
-        self.data = mujoco.MjData(self.model)
         self.realism = check_realism(realism)
         # Spawned seeds depend on their index only: the fourth, the device's, leaves the first three as they were.
         force_seed, colour_seed, depth_seed, device_seed = np.random.SeedSequence(seed).spawn(4)
         self._force_rng = np.random.default_rng(force_seed)
         self.kinect_device = draw_kinect_device(camera, np.random.default_rng(device_seed)) if realism == "real" else None
+        colour_offset = self.kinect_device.colour_offset_px if self.kinect_device is not None else (0, 0)
+        self.model, self.tree = build_box_scene(design, camera, render_margin_px(colour_offset))
+        self.data = mujoco.MjData(self.model)
         self._noise = KinectNoise(camera, np.random.default_rng(depth_seed), np.random.default_rng(colour_seed),
                                   self.kinect_device)
-        self._cameras = {name: OffscreenCamera(self.model, name, camera.width, camera.height) for name in ("front", "top")}
+        self._cameras = {name: OffscreenCamera(self.model, name, camera.width, camera.height, colour_offset)
+                         for name in ("front", "top")}
         self._rgb = np.empty((camera.height, camera.width, 3), np.uint8)
         self._depth = np.empty((camera.height, camera.width), np.float32)
         self._bodies = [mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, body_name(f)) for f in range(len(self.tree.faces))]
