@@ -4,7 +4,7 @@
 // Keyword options override hand_tracker_defaults(), in SI units: phi_model_rad, d_max_m, merge_normal_angle_rad, confirm_count, confirm_merges,
 // capacity, max_depth_step_m, erosion_radius_px, normal_smoothing_px, subpixel_matching, model_normals,
 // coarse_stride, fine_max_distance_m, max_distance_m, max_normal_angle_rad, rect_padding_px, near_quantile,
-// near_margin_m.
+// near_margin_m, predict_motion.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -55,6 +55,7 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
         else if (key == "rect_padding_px") c.rect_padding_px = value.cast<int>();
         else if (key == "near_quantile") c.near_quantile = value.cast<double>();
         else if (key == "near_margin_m") c.near_margin_m = value.cast<double>();
+        else if (key == "predict_motion") c.predict_motion = value.cast<bool>();
         else amb::py::invalid_argument("HandTracker: unknown option '" + key + "'");
     }
     return c;
@@ -84,6 +85,7 @@ host::HandTrackerConfig config_from(const amb_intrinsics &camera, double min_dep
     d["rect_padding_px"] = c.rect_padding_px;
     d["near_quantile"] = c.near_quantile;
     d["near_margin_m"] = c.near_margin_m;
+    d["predict_motion"] = c.predict_motion;
     return d;
 }
 
@@ -185,11 +187,12 @@ void bind_hand_tracker(::py::module_ &m) {
                  return new PyHandTracker(camera, min_depth_m, max_depth_m, options);
              }),
              ::py::arg("camera"), ::py::arg("min_depth_m") = 0.4, ::py::arg("max_depth_m") = 4.0)
-        .def_static("from_models", [](const std::string &robot_file, const std::string &folder_path) {
+        .def_static("from_models", [](const std::string &robot_file, const std::string &folder_path,
+                                      const std::string &overrides) {
             host::RobotConfig robot;
             raise(host::load_robot_config(robot_file, robot));
             host::BehaviourSettings settings;
-            raise(host::read_behaviour_settings(robot, "", settings));
+            raise(host::read_behaviour_settings(robot, overrides, settings));
             host::ModelsFolder folder;
             raise(folder.open(folder_path, true));
             host::LayerRecord record;
@@ -200,9 +203,9 @@ void bind_hand_tracker(::py::module_ &m) {
             std::unique_ptr<host::HandTracker> tracker;
             raise(host::load_hand_tracker(folder, record, config, tracker));
             return new PyHandTracker(config, std::move(tracker));
-        }, ::py::arg("robot_file"), ::py::arg("folder"),
+        }, ::py::arg("robot_file"), ::py::arg("folder"), ::py::arg("overrides") = "",
            "the hand model a chain's hand_model layer left in its models folder, tracking on from where it ended "
-           "(the robot description's settings and camera)")
+           "(the robot description's settings, with overrides as amb run takes them, and its camera)")
         .def("start", &PyHandTracker::start, ::py::arg("depth_mm"), ::py::arg("rgb"), ::py::arg("hand_rect"),
              "the 3D box from the hand's 2D box (u_min, v_min, u_max, v_max) and the model from this frame")
         .def("track", &PyHandTracker::track, ::py::arg("depth_mm"), ::py::arg("rgb") = ::py::none(),

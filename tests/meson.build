@@ -81,6 +81,11 @@ if gtest_dep.found()
     dependencies: [host_behaviours_dep, gtest_dep])
   test('identify_kinematics', behaviour_tests, protocol: 'gtest', timeout: 300)
 
+  # The hand tracker's motion prediction.
+  constant_velocity_tests = executable('constant_velocity_tests', 'cpp/behaviours/test_constant_velocity.cpp',
+    dependencies: [host_behaviours_dep, gtest_dep])
+  test('constant_velocity', constant_velocity_tests, protocol: 'gtest', timeout: 60)
+
   subdir('cpp/firmware_host')
   subdir('cpp/firmware_host/openni2')
   subdir('cpp/libcore/flow')

@@ -124,6 +124,8 @@ Status HandTracker::start(const Frame &frame, const amb_pixel_rect &hand_rect, c
     if (status != AMB_OK) return libcore_failure("surfel model", status, amb_surfel_model_last_error(model_.handle));
     merges_ = 0;
     reference_count_ = 0;
+    motion_.reset();
+    motion_.observe(T_cam_model_, frame.time_s);
     started_ = true;
     return Status::ok();
 }
@@ -185,6 +187,7 @@ Status HandTracker::restore(const SurfelModelData &surfels, const HandTrackerPos
     for (int k = 0; k < 3; ++k) box_.half_size_m[k] = pose.box_half_size_m[k];
     merges_ = 0;
     reference_count_ = 0;  // the views of an earlier build are not this model's
+    motion_.reset();       // nor its motion
     started_ = true;
     return Status::ok();
 }
@@ -215,11 +218,12 @@ SurfelModelData HandTracker::surfels() const {
 
 Status HandTracker::track(const Frame &frame, HandObservation &observation) {
     if (!started_) return Status::error(Status::Code::invalid_argument, "track before start");
+    const Eigen::Matrix4d start = config_.predict_motion ? motion_.predict(T_cam_model_, frame.time_s) : T_cam_model_;
     // Sec. 4.2.3: the box moves with the tracked hand.
-    amb::transform_to_row_major(T_cam_model_ * T_model_box_, box_.T_cam_box);
+    amb::transform_to_row_major(start * T_model_box_, box_.T_cam_box);
     if (Status s = cloud_of(frame, &box_); !s) return s;
     double guess[16];
-    amb::transform_to_row_major(T_cam_model_, guess);
+    amb::transform_to_row_major(start, guess);
     const amb_oriented_points surfels = amb_surfel_model_points(model_.handle);
     amb_icp_result result;
     const int status = amb_icp_align(icp_.handle, &surfels, cloud_.handle, guess, &result);
@@ -229,7 +233,12 @@ Status HandTracker::track(const Frame &frame, HandObservation &observation) {
     observation.time_s = frame.time_s;
     observation.visible = status != AMB_E_LOST;
     observation.converged = status == AMB_OK;
-    if (observation.visible) T_cam_model_ = amb::transform_from_row_major(result.T_cam_model);
+    if (observation.visible) {
+        T_cam_model_ = amb::transform_from_row_major(result.T_cam_model);
+        motion_.observe(T_cam_model_, frame.time_s);
+    } else {
+        motion_.reset();   // the pose is kept, its motion unknown
+    }
     amb::transform_to_row_major(T_cam_model_ * T_model_hand_, observation.T_cam_hand.data());
     return Status::ok();
 }

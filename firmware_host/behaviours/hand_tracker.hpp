@@ -23,6 +23,7 @@
 #include "amb/host/camera.hpp"
 #include "hand_pose_source.hpp"
 #include "amb/host/libcore_component.hpp"
+#include "constant_velocity.hpp"
 #include "point_cloud_ply.hpp"
 
 namespace amb::host {
@@ -41,6 +42,9 @@ struct HandTrackerConfig {
     // ... and waits until the hand has turned this far from one of the views, so that the test can tell.
     double static_baseline_rad = 15.0 * 3.14159265358979323846 / 180.0;
     int static_references = 3;    // views kept, one depth image each
+    // Beyond the thesis (false: off): each frame's alignment starts from where the last two tracked poses'
+    // motion puts the hand (constant_velocity.hpp), not from the last pose.
+    bool predict_motion = true;
 };
 
 // The hand's blocks in the image: blocks_x x blocks_y square blocks over the whole image, row by row,
@@ -98,7 +102,10 @@ public:
     const Eigen::Matrix4d &T_cam_model() const { return T_cam_model_; }
     const Eigen::Matrix4d &T_model_hand() const { return T_model_hand_; }
     // The pose the next track() starts from (a prediction, or a known pose).
-    void set_pose(const Eigen::Matrix4d &T_cam_model) { T_cam_model_ = T_cam_model; }
+    void set_pose(const Eigen::Matrix4d &T_cam_model) {
+        T_cam_model_ = T_cam_model;
+        motion_.reset();
+    }
     int merges() const { return merges_; }
     // The most points one frame's cloud has held since make(): how near config.cloud.max_points came.
     int largest_cloud() const { return largest_cloud_; }
@@ -129,6 +136,7 @@ private:
     int reference_count_ = 0;
     int merges_ = 0;
     int largest_cloud_ = 0;
+    ConstantVelocity motion_;
     bool started_ = false;
 };
 

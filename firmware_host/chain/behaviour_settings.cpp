@@ -111,6 +111,7 @@ const std::vector<Key<HandModelSettings>> &hand_model_keys() {
         {"max_iterations", &S::max_iterations, at_least_one},
         {"max_distance_m", &S::max_distance_m, positive},
         {"fine_max_distance_m", &S::fine_max_distance_m, non_negative},
+        {"predict_motion", &S::predict_motion},
         {"max_normal_angle_deg", &S::max_normal_angle_deg, {0.0, false, 90.0}},
         {"rect_padding_px", &S::rect_padding_px, non_negative},
         {"near_quantile", &S::near_quantile, {0.0, true, 1.0}},

@@ -90,6 +90,7 @@ struct HandModelSettings {
     int max_iterations = 30;
     double max_distance_m = 0.02;          // ICP's gate
     double fine_max_distance_m = 0.005;    // a finer gate once aligned; 0: one gate (the thesis)
+    bool predict_motion = true;            // each alignment from the hand's predicted pose; false: the last (the thesis)
     double max_normal_angle_deg = 45.0;
     int rect_padding_px = 10;              // the 2D hand box grows by this before the 3D box is made
     double near_quantile = 0.02;           // the hand's nearest depth: this quantile of its box ...

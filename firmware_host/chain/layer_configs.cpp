@@ -84,6 +84,7 @@ HandTrackerConfig hand_tracker_config(const RobotConfig &robot, const amb_intrin
     c.icp.max_iterations = s.max_iterations;
     c.icp.max_distance_m = s.max_distance_m;
     c.icp.fine_max_distance_m = s.fine_max_distance_m;
+    c.predict_motion = s.predict_motion;
     c.icp.max_normal_angle_rad = s.max_normal_angle_deg * M_PI / 180.0;
     c.rect_padding_px = s.rect_padding_px;
     c.near_quantile = s.near_quantile;

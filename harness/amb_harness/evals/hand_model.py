@@ -19,7 +19,7 @@ the same for each variant.
 import shutil
 
 from amb_harness.metrics.chain import score_hand_model
-from amb_harness.runs.chain import run_chain
+from amb_harness.runs.chain import HAND_MODEL_LAYERS, run_chain
 from amb_harness.support.behaviour_settings import THESIS_HAND_MODEL, behaviour_settings, hand_model_overrides
 from amb_harness.support.executor import run_all
 from amb_harness.support.paths import RESULTS
@@ -27,7 +27,6 @@ from amb_harness.support.robot_description import DEFAULT_ROBOT, load_robot_desc
 
 DESCRIPTION = "hand surfel model: RMS distance from the true hand mesh (Sec. 4.3.3), the phi_model x d_max study"
 
-HAND_LAYERS = ("find_hand", "centre", "hand_model")
 MODEL_FILE = RESULTS / "hand_model.ply"
 PHI_MODEL_DEG = (1.0, 5.0, 10.0)
 D_MAX_M = (0.005, 0.01, 0.02)
@@ -54,7 +53,7 @@ def build(job):
     if resume:
         shutil.rmtree(folder, ignore_errors=True)
         shutil.copytree(folder.parent / "base", folder)
-    run = run_chain(robot_file, seed, False, folder, HAND_LAYERS, overrides, resume=resume, fresh=not resume,
+    run = run_chain(robot_file, seed, False, folder, HAND_MODEL_LAYERS, overrides, resume=resume, fresh=not resume,
                     score=score_hand_model, realism=realism)
     if not run.result["ok"]:
         raise RuntimeError(f"amb eval hand_model: {run.result['failed_layer']} failed: {run.result['reason']}")

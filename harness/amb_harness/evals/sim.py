@@ -10,17 +10,33 @@
   with distractors in view;
 - determinism: the same seed gives the same frames bit for bit, another seed other noise;
 - the joints over that episode: encoders off their motors by exactly the hidden offset, speeds within
-  their limits.
+  their limits;
+- the simulator against the real BERT (metrics/thesis_figures.py), with the thesis's own methods: over
+  THESIS_SEEDS worlds, the hand model built and tracked as the thesis did (THESIS_HAND_MODEL, in the model
+  and in the tracker) through the test poses of Sec. 4.3.2, the precision per axis against Table 4.1 and
+  the accuracy against its 2 mm (thesis_table_4_1_ratio, thesis_accuracy_ratio); and the ISO 9283
+  repeatability against its 2.91 mm (thesis_repeatability_ratio). A ratio is the simulator's over the
+  thesis's; within a factor 2 (1.5 for the repeatability) is the simulator's goal at `real`.
 """
 import numpy as np
 
 from amb_harness.metrics.depth_noise import correlation_length_px, edge_straying_px, fixed_pattern_rms, temporal_sigma
+from amb_harness.metrics.thesis_figures import (
+    BERT_REPEATABILITY_MM, TABLE_4_1_PRECISION_DEG, TABLE_4_1_PRECISION_MM, TRACKING_ACCURACY_MM
+)
+from amb_harness.metrics.tracking import precision_and_accuracy
+from amb_harness.runs.arm_motion import track_test_poses
+from amb_harness.runs.chain import HAND_MODEL_LAYERS, run_chain
+from amb_harness.runs.iso9283 import measure_arm
 from amb_harness.sim import SceneOptions, SimWorld
 from amb_harness.sim.kinect import axial_sigma_m
 from amb_harness.sim.kinect_device import lateral_sigma_px
 from amb_harness.sim.noise_targets import board_edge_columns, edge_board_world, flat_wall_world, wall_depths_m
 from amb_harness.sim.rasterise import intersection_over_union, predicted_hand_mask
-from amb_harness.support.robot_description import load_robot_description
+from amb_harness.support.behaviour_settings import THESIS_HAND_MODEL
+from amb_harness.support.core import amb_core
+from amb_harness.support.paths import RESULTS
+from amb_harness.support.robot_description import DEFAULT_ROBOT, load_robot_description
 
 DESCRIPTION = "simulated Kinect noise, hand-mask truth, determinism and joints against their models"
 NOISE_DISTANCES_M = (0.6, 1.0, 2.0, 3.0)
@@ -31,6 +47,9 @@ WRIST_TURN_FRAMES = 36          # one every 5 degrees of the 180 degree turn
 WRIST_TURN_SPEED_RAD_S = np.pi / 6
 DETERMINISM_FRAMES = 5
 SCENE = SceneOptions(distractors=("periodic", "pendulum", "random_box"), flicker=True)
+THESIS_SEEDS = 2                # worlds, from the eval's seed on
+THESIS_REPETITIONS = 10         # ISO 9283's, as in the thesis
+FOLDER = RESULTS / "sim"
 
 
 def measure(options):
@@ -53,6 +72,7 @@ def measure(options):
     metrics.update(_lateral_noise(description, options.seed, options.realism))
     metrics.update(_wrist_turn(description, options.seed, options.realism))
     metrics["deterministic"] = _deterministic(description, options.seed, options.realism)
+    metrics.update(_against_the_thesis(str(options.robot or DEFAULT_ROBOT), description, options.seed, options.realism))
     return {"metrics": metrics, "peers": {}}
 
 
@@ -115,3 +135,33 @@ def _deterministic(description, seed, realism):
                for a, b in zip(runs[0], runs[1]))
     other = all(not np.array_equal(a.depth_mm, c.depth_mm) for a, c in zip(runs[0], runs[2]))
     return bool(same and other)
+
+
+def _against_the_thesis(robot_file, description, first_seed, realism):
+    """The thesis's experiments with its own methods, over THESIS_SEEDS worlds: the mean figures and
+    their ratios to the thesis's."""
+    precision, accuracy, repeatability = [], [], []
+    for seed in range(first_seed, first_seed + THESIS_SEEDS):
+        folder = FOLDER / realism / f"thesis_method_{seed}"
+        measured = {}
+
+        def track(run, world, camera, folder=folder):
+            tracker = amb_core.HandTracker.from_models(robot_file, str(folder), THESIS_HAND_MODEL)
+            measured["poses"], _ = track_test_poses(world, tracker)
+
+        run = run_chain(robot_file, seed, False, folder, HAND_MODEL_LAYERS, THESIS_HAND_MODEL, fresh=True,
+                        score=track, realism=realism)
+        if not run.result["ok"]:
+            raise SystemExit(f"amb eval sim: {run.result['failed_layer']} failed: {run.result['reason']}")
+        figures = precision_and_accuracy(measured["poses"])
+        precision.append(figures["precision_mm_xyz"] + figures["precision_deg_xyz"])
+        accuracy.append(figures["accuracy_mm"])
+        repeatability.append(measure_arm(description, seed, THESIS_REPETITIONS, realism)["repeatability_mm"])
+    table = np.mean(precision, axis=0)
+    return {"thesis_method_precision_mm_deg": table.tolist(),
+            "thesis_table_4_1_ratio": (table / np.array(TABLE_4_1_PRECISION_MM + TABLE_4_1_PRECISION_DEG)).tolist(),
+            "thesis_method_accuracy_mm": float(np.mean(accuracy)),
+            "thesis_accuracy_ratio": float(np.mean(accuracy)) / TRACKING_ACCURACY_MM,
+            "repeatability_mm": float(np.mean(repeatability)),
+            "thesis_repeatability_ratio": float(np.mean(repeatability)) / BERT_REPEATABILITY_MM,
+            "thesis_worlds": THESIS_SEEDS}

@@ -15,66 +15,23 @@ the hand, not the model frame's far-away origin).
 - accuracy (the mean absolute error when measuring known values): the distances between all pairs of the
   8 test points, measured against true (the thesis: 2 mm, with a spare hand on a table).
 
-The same is measured for the thesis's own method (every addition beyond it off): its hand model is
-rebuilt from the same find_hand and centre files (--resume with overrides) in a world of the same seed,
-and the arm visits the same test poses.
+The same is measured for the thesis's own method (every addition beyond it off, in the model and in the
+tracker): its hand model is rebuilt from the same find_hand and centre files (--resume with overrides) in
+a world of the same seed, and the arm visits the same test poses.
 """
 import shutil
 
-import numpy as np
-
 from amb_harness.metrics.tracking import precision_and_accuracy
-from amb_harness.runs.arm_motion import grab_frame
-from amb_harness.runs.chain import run_chain
-from amb_harness.support.behaviour_settings import THESIS_HAND_MODEL, behaviour_settings
+from amb_harness.runs.arm_motion import TRACKING_REPEATS, track_test_poses
+from amb_harness.runs.chain import HAND_MODEL_LAYERS, run_chain
+from amb_harness.support.behaviour_settings import THESIS_HAND_MODEL
 from amb_harness.support.core import amb_core
 from amb_harness.support.paths import RESULTS
 from amb_harness.support.robot_description import DEFAULT_ROBOT
 
 DESCRIPTION = "hand tracking precision (10 repeats on a 3D grid of poses) and accuracy (8-point distances), Sec. 4.3.2"
 
-GRID_STEP_RAD = 0.05
-REPEATS = 10
-MOVE_SPEED_RAD_S = 0.15
-HAND_LAYERS = ("find_hand", "centre", "hand_model")
 FOLDER = RESULTS / "tracking"
-
-
-def track_test_poses(world, tracker):
-    """Moves the arm through the grid, tracking every frame; per test pose the REPEATS measured (point,
-    rotation) and the true point, and the frames lost. The model frame's place in the hand's is taken from
-    the truth at the start (the tracker's pose there and the true hand pose)."""
-    description = world.description
-    dt = 1.0 / description.camera.rate_hz
-    centre = world.measured_positions()
-    joints = [description.joint_names.index(name) for name in behaviour_settings(description)["centre"]["joints"][:3]]
-    speeds = np.full(len(centre), MOVE_SPEED_RAD_S)
-    T_hand_model = np.linalg.inv(world.frame_truth().T_cam_hand) @ tracker.T_cam_model
-    centroid = np.append(tracker.positions.mean(axis=0), 1.0)
-    poses, lost = [], 0
-
-    def tracked():
-        nonlocal lost
-        world.advance(dt)
-        frame = grab_frame(world)
-        if tracker.track(frame.depth_mm, frame.rgb, frame.time_s):
-            return frame, tracker.T_cam_model
-        lost += 1
-        return frame, None
-
-    for corner in range(8):
-        target = centre.copy()
-        for bit, joint in enumerate(joints):
-            target[joint] += GRID_STEP_RAD * (1 if corner >> bit & 1 else -1)
-        world.command(target, speeds)
-        while not world.is_settled():
-            tracked()
-        seen = [tracked() for _ in range(REPEATS)]
-        measured = [T for _, T in seen if T is not None]
-        truth = seen[0][0].T_cam_hand @ T_hand_model @ centroid
-        poses.append({"points": np.array([(T @ centroid)[:3] for T in measured]),
-                      "rotations": [T[:3, :3] for T in measured], "true_point": truth[:3]})
-    return poses, lost
 
 
 def measure(options):
@@ -88,11 +45,11 @@ def measure(options):
         measured = {}
 
         def measure_tracking(run, world, camera, measured=measured, folder=folder):
-            tracker = amb_core.HandTracker.from_models(robot_file, str(folder))
+            tracker = amb_core.HandTracker.from_models(robot_file, str(folder), overrides)
             measured["poses"], measured["lost"] = track_test_poses(world, tracker)
             measured["surfels"] = tracker.surfels
 
-        run = run_chain(robot_file, options.seed, False, folder, HAND_LAYERS, overrides, resume=bool(overrides),
+        run = run_chain(robot_file, options.seed, False, folder, HAND_MODEL_LAYERS, overrides, resume=bool(overrides),
                         fresh=not overrides, score=measure_tracking, realism=options.realism)
         if not run.result["ok"]:
             raise SystemExit(f"amb eval tracking: {run.result['failed_layer']} failed: {run.result['reason']}")
@@ -102,5 +59,5 @@ def measure(options):
             metrics[label] = figures
         else:
             metrics.update(figures)
-    metrics.update({"test_poses": 8, "repeats": REPEATS})
+    metrics.update({"test_poses": 8, "repeats": TRACKING_REPEATS})
     return {"metrics": metrics, "peers": {}}

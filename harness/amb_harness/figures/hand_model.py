@@ -19,14 +19,13 @@ import numpy as np
 from amb_harness.drawing.hand_model import draw_error_histograms, draw_parameter_study, draw_surfel_model
 from amb_harness.metrics.tracking import tracking_errors
 from amb_harness.runs.arm_motion import record_arm_motion
-from amb_harness.runs.chain import run_chain
+from amb_harness.runs.chain import HAND_MODEL_LAYERS, run_chain
 from amb_harness.support.behaviour_settings import behaviour_settings
 from amb_harness.support.core import amb_core
 from amb_harness.support.paths import RESULTS
 from amb_harness.support.robot_description import DEFAULT_ROBOT
 
 SEED = 0
-HAND_LAYERS = ("find_hand", "centre", "hand_model")
 
 
 def draw(out_dir):
@@ -42,7 +41,7 @@ def draw(out_dir):
         recorded.update(tracker=tracker, move=move, poses=poses, T_hand_model=T_hand_model)
 
     with tempfile.TemporaryDirectory() as folder:
-        run = run_chain(DEFAULT_ROBOT, SEED, False, Path(folder) / "models", HAND_LAYERS, score=track_a_move)
+        run = run_chain(DEFAULT_ROBOT, SEED, False, Path(folder) / "models", HAND_MODEL_LAYERS, score=track_a_move)
     if not run.result["ok"]:
         raise RuntimeError(f"figures hand_model: {run.result['failed_layer']} failed: {run.result['reason']}")
     tracker = recorded["tracker"]

@@ -18,6 +18,8 @@ from amb_harness.sim.robot import SimCamera, SimRobot
 from amb_harness.support.core import amb_core
 from amb_harness.support.robot_description import load_robot_description
 
+HAND_MODEL_LAYERS = ("find_hand", "centre", "hand_model")   # the layers up to a hand model to track
+
 
 class NotingCamera(SimCamera):
     """A SimCamera that notes (time, joint readings) of every frame it serves."""

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from amb_harness.runs.arm_motion import record_arm_motion
-from amb_harness.runs.chain import run_chain
+from amb_harness.runs.chain import HAND_MODEL_LAYERS, run_chain
 from amb_harness.support.behaviour_settings import behaviour_settings
 from amb_harness.support.core import amb_core
 from amb_harness.support.paths import BUILD
@@ -85,7 +85,7 @@ def chain_model_and_arm_motion(robot_file, seed, models):
         recorded["frames"] = record_arm_motion(world, behaviour_settings(world.description)["centre"]["joints"][:2])
         recorded["truths"] = [frame.T_cam_hand @ T_hand_model for frame in recorded["frames"]]
 
-    run = run_chain(robot_file, seed, False, models, ("find_hand", "centre", "hand_model"), score=record)
+    run = run_chain(robot_file, seed, False, models, HAND_MODEL_LAYERS, score=record)
     if not run.result["ok"]:
         raise SystemExit(f"amb bench icp: {run.result['failed_layer']} failed: {run.result['reason']}")
     return recorded["tracker"], recorded["frames"], recorded["truths"]

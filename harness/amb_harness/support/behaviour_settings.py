@@ -24,6 +24,7 @@ subpixel_matching = false
 model_normals = false
 coarse_stride = 1
 fine_max_distance_m = 0.0
+predict_motion = false
 confirm_count = 0
 confirm_merges = 0
 merge_normal_angle_deg = 0.0
