@@ -47,7 +47,7 @@ WRIST_TURN_FRAMES = 36          # one every 5 degrees of the 180 degree turn
 WRIST_TURN_SPEED_RAD_S = np.pi / 6
 DETERMINISM_FRAMES = 5
 SCENE = SceneOptions(distractors=("periodic", "pendulum", "random_box"), flicker=True)
-THESIS_SEEDS = 2                # worlds, from the eval's seed on
+THESIS_SEEDS = 3                # worlds, from the eval's seed on
 THESIS_REPETITIONS = 10         # ISO 9283's, as in the thesis
 FOLDER = RESULTS / "sim"
 
@@ -139,8 +139,9 @@ def _deterministic(description, seed, realism):
 
 def _against_the_thesis(robot_file, description, first_seed, realism):
     """The thesis's experiments with its own methods, over THESIS_SEEDS worlds: the mean figures and
-    their ratios to the thesis's."""
-    precision, accuracy, repeatability = [], [], []
+    their ratios to the thesis's. A world whose chain fails before its hand model is counted by the
+    layer that failed and left out of the tracking figures (ISO 9283 needs no chain)."""
+    precision, accuracy, repeatability, failures = [], [], [], {}
     for seed in range(first_seed, first_seed + THESIS_SEEDS):
         folder = FOLDER / realism / f"thesis_method_{seed}"
         measured = {}
@@ -150,18 +151,21 @@ def _against_the_thesis(robot_file, description, first_seed, realism):
             measured["poses"], _ = track_test_poses(world, tracker)
 
         run = run_chain(robot_file, seed, False, folder, HAND_MODEL_LAYERS, THESIS_HAND_MODEL, fresh=True,
-                        score=track, realism=realism)
+                        score=lambda run, world, camera: run.result["ok"] and track(run, world, camera),
+                        realism=realism)
+        repeatability.append(measure_arm(description, seed, THESIS_REPETITIONS, realism)["repeatability_mm"])
         if not run.result["ok"]:
-            raise SystemExit(f"amb eval sim: {run.result['failed_layer']} failed: {run.result['reason']}")
+            failures[run.result["failed_layer"]] = failures.get(run.result["failed_layer"], 0) + 1
+            continue
         figures = precision_and_accuracy(measured["poses"])
         precision.append(figures["precision_mm_xyz"] + figures["precision_deg_xyz"])
         accuracy.append(figures["accuracy_mm"])
-        repeatability.append(measure_arm(description, seed, THESIS_REPETITIONS, realism)["repeatability_mm"])
-    table = np.mean(precision, axis=0)
-    return {"thesis_method_precision_mm_deg": table.tolist(),
-            "thesis_table_4_1_ratio": (table / np.array(TABLE_4_1_PRECISION_MM + TABLE_4_1_PRECISION_DEG)).tolist(),
-            "thesis_method_accuracy_mm": float(np.mean(accuracy)),
-            "thesis_accuracy_ratio": float(np.mean(accuracy)) / TRACKING_ACCURACY_MM,
+    table = np.mean(precision, axis=0) if precision else None
+    thesis_table = np.array(TABLE_4_1_PRECISION_MM + TABLE_4_1_PRECISION_DEG)
+    return {"thesis_method_precision_mm_deg": table.tolist() if precision else None,
+            "thesis_table_4_1_ratio": (table / thesis_table).tolist() if precision else None,
+            "thesis_method_accuracy_mm": float(np.mean(accuracy)) if accuracy else None,
+            "thesis_accuracy_ratio": float(np.mean(accuracy)) / TRACKING_ACCURACY_MM if accuracy else None,
             "repeatability_mm": float(np.mean(repeatability)),
             "thesis_repeatability_ratio": float(np.mean(repeatability)) / BERT_REPEATABILITY_MM,
-            "thesis_worlds": THESIS_SEEDS}
+            "thesis_worlds": THESIS_SEEDS, "thesis_worlds_failed_by_layer": failures}

@@ -45,6 +45,8 @@ def measure(options):
         measured = {}
 
         def measure_tracking(run, world, camera, measured=measured, folder=folder):
+            if not run.result["ok"]:
+                return
             tracker = amb_core.HandTracker.from_models(robot_file, str(folder), overrides)
             measured["poses"], measured["lost"] = track_test_poses(world, tracker)
             measured["surfels"] = tracker.surfels

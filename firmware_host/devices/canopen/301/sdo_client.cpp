@@ -30,21 +30,20 @@ void SdoClient::init(can::CanBus &bus, const SdoClientConfig &config) {
 
 bool SdoClient::start_upload(std::uint16_t index, std::uint8_t sub, std::uint8_t *buffer, std::size_t capacity,
                              double now_s) {
-    if (busy()) return false;
-    upload_ = true;
-    index_ = index, sub_ = sub;
-    buffer_ = buffer, capacity_ = capacity, data_ = nullptr, size_ = 0;
-    attempt_ = 0;
-    begin(now_s);
-    return true;
+    return start(true, index, sub, buffer, capacity, nullptr, 0, now_s);
 }
 
 bool SdoClient::start_download(std::uint16_t index, std::uint8_t sub, const std::uint8_t *data, std::size_t size,
                                double now_s) {
+    return start(false, index, sub, nullptr, 0, data, size, now_s);
+}
+
+bool SdoClient::start(bool upload, std::uint16_t index, std::uint8_t sub, std::uint8_t *buffer, std::size_t capacity,
+                      const std::uint8_t *data, std::size_t size, double now_s) {
     if (busy()) return false;
-    upload_ = false;
+    upload_ = upload;
     index_ = index, sub_ = sub;
-    data_ = data, size_ = size, buffer_ = nullptr, capacity_ = 0;
+    buffer_ = buffer, capacity_ = capacity, data_ = data, size_ = size;
     attempt_ = 0;
     begin(now_s);
     return true;

@@ -61,6 +61,9 @@ public:
 
 private:
     enum class Phase { initiate, segments };
+    // A transfer each way: the buffer to upload into, or the data to download.
+    bool start(bool upload, std::uint16_t index, std::uint8_t sub, std::uint8_t *buffer, std::size_t capacity,
+               const std::uint8_t *data, std::size_t size, double now_s);
     void begin(double now_s);
     void send_request(double now_s);
     void finish(SdoResult result);
