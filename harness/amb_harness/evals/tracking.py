@@ -11,7 +11,10 @@ the hand, not the model frame's far-away origin).
 - precision (Kijewski 1999: the standard deviation of repeated measurements of a fixed value): for each
   axis x, y, z of the camera, the mean over the test poses of the standard deviation of the 10 positions;
   precision_mm is the worst axis (the thesis: 1.14, 1.68, 0.31 mm). The same for the rotation, as the
-  rotation vectors of each measurement relative to their mean (the thesis: 0.10-0.18 degrees).
+  rotation vectors of each measurement relative to their mean (the thesis: 0.10-0.18 degrees). An arm
+  that still rings at rest (the `real` level) moves the hand during the 10 frames, and that motion is in
+  the precision, as it was in the thesis's; error_spread is the same spread of each measurement's error
+  against the hand's true pose in its frame: the tracker's own.
 - accuracy (the mean absolute error when measuring known values): the distances between all pairs of the
   8 test points, measured against true (the thesis: 2 mm, with a spare hand on a table).
 

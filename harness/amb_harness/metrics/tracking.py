@@ -21,16 +21,25 @@ def tracking_errors(poses, truths, T_hand_model, model_point):
 
 
 def precision_and_accuracy(poses):
-    position_std, rotation_std = [], []
+    """Sec. 4.3.2's figures from track_test_poses' poses: the precision, the spread of the measurements at
+    each test pose (the thesis's, which a hand that still moves at rest adds to), per camera axis and
+    averaged over the poses; the same spread of the measurements' errors against their truths (the
+    tracker's own: error_spread); and the accuracy, from the distances between the poses' mean points."""
+    position_std, rotation_std, error_std, rotation_error_std = [], [], [], []
     for pose in poses:
         if len(pose["points"]) < 2:
             continue
         position_std.append(pose["points"].std(axis=0, ddof=1))
+        error_std.append((pose["points"] - pose["true_points"]).std(axis=0, ddof=1))
         mean = pose["rotations"][0]
         vectors = np.array([rotation_vector(R @ mean.T) for R in pose["rotations"]])
         rotation_std.append(vectors.std(axis=0, ddof=1))
+        errors = np.array([rotation_vector(R @ T.T) for R, T in zip(pose["rotations"], pose["true_rotations"])])
+        rotation_error_std.append(errors.std(axis=0, ddof=1))
     position_axes = 1000 * np.mean(position_std, axis=0)
     rotation_axes = np.degrees(np.mean(rotation_std, axis=0))
+    error_axes = 1000 * np.mean(error_std, axis=0)
+    rotation_error_axes = np.degrees(np.mean(rotation_error_std, axis=0))
     measured = [pose["points"].mean(axis=0) for pose in poses]
     true = [pose["true_point"] for pose in poses]
     errors = [abs(np.linalg.norm(measured[i] - measured[j]) - np.linalg.norm(true[i] - true[j]))
@@ -43,5 +52,9 @@ def precision_and_accuracy(poses):
         "accuracy_std_mm": float(1000 * np.std(errors)),
         "precision_mm_xyz": [float(v) for v in position_axes],
         "precision_deg_xyz": [float(v) for v in rotation_axes],
+        "error_spread_mm": float(error_axes.max()),
+        "error_spread_deg": float(rotation_error_axes.max()),
+        "error_spread_mm_xyz": [float(v) for v in error_axes],
+        "error_spread_deg_xyz": [float(v) for v in rotation_error_axes],
         "test_point_distances_mm": [float(1000 * min(distances)), float(1000 * max(distances))],
     }

@@ -24,14 +24,15 @@ offset, before the Gaussian, and the Gaussian's draws correlated between neighbo
 drops pixels at the edges of the displaced image.
 
 Colour: every channel gets integer noise of standard deviation COLOUR_SIGMA: the count of set bits of 16
-random bits less 8, a binomial that is the Gaussian to within its rounding.
+random bits less 8, a binomial that is the Gaussian to within its rounding. A real device's exposure and
+white balance wander before it (kinect_device.py).
 """
 import functools
 
 import numpy as np
 from scipy.special import ndtr, ndtri
 
-from amb_harness.sim.kinect_device import LATERAL_FIELD_SHIFT_PX
+from amb_harness.sim.kinect_device import LATERAL_FIELD_SHIFT_PX, ColourDrift
 
 IR_FOCAL_PX = 580.0
 DISPARITY_STEP_PX = 1.0 / 8.0
@@ -92,6 +93,7 @@ class KinectNoise:
         self._device = device
         self._depth_rng = depth_rng
         self._colour_bits = colour_rng.bit_generator
+        self._drift = ColourDrift(colour_rng) if device is not None else None
         baseline = camera.projector_baseline_m
         # Disparity in quanta (1/8 px of the IR camera) of depth z: scale / z.
         self._scale = np.float32(IR_FOCAL_PX * baseline / DISPARITY_STEP_PX)
@@ -151,8 +153,11 @@ class KinectNoise:
         bits = self._depth_rng.bit_generator.random_raw(count // 4 + 1).view(np.uint16)[:count]
         return np.take(_NORMAL_QUANTILES, bits).reshape(shape)
 
-    def colour(self, rgb):
-        """rgb (uint8) with integer noise of standard deviation COLOUR_SIGMA on every channel."""
+    def colour(self, rgb, time_s):
+        """rgb (uint8) with integer noise of standard deviation COLOUR_SIGMA on every channel; a real device
+        first scales it by its exposure and white balance at time_s (ColourDrift)."""
+        if self._drift is not None:
+            rgb = np.clip(np.rint(rgb * self._drift.gains(time_s).astype(np.float32)), 0, 255).astype(np.uint8)
         random_bits = self._colour_bits.random_raw(rgb.size // 4 + 1).view(np.uint16)[:rgb.size]
         noise = np.bitwise_count(random_bits).reshape(rgb.shape)     # binomial(16, 1/2): mean 8, sd 2
         np.add(rgb, noise, out=self._colour_sum, dtype=np.int16)

@@ -21,6 +21,9 @@ seed (the `real` realism level).
 - Colour registered to depth only to within a few pixels: colour pixel (u, v) shows what depth pixel
   (u + du, v + dv) sees, (du, dv) drawn among the whole-pixel offsets 1 to COLOUR_OFFSET_MAX_PX long
   (render.py renders it).
+- Auto-exposure and white balance that wander: the colour is scaled by exp(e + w_c), e the exposure's and
+  w_c each channel's balance, each an Ornstein-Uhlenbeck process (EXPOSURE_SIGMA over EXPOSURE_TIME_S,
+  BALANCE_SIGMA over BALANCE_TIME_S: ColourDrift), stepped exactly over the time between frames.
 """
 import functools
 import math
@@ -38,6 +41,8 @@ LATERAL_BAND_PX = 3
 LATERAL_SCALE = 0.8
 LATERAL_MAX_ANGLE_RAD = math.radians(85.0)   # sigma_L grows without bound towards grazing
 COLOUR_OFFSET_MAX_PX = 3
+EXPOSURE_SIGMA, EXPOSURE_TIME_S = 0.03, 2.0     # log gain: 3 % brightness, correlated over 2 s
+BALANCE_SIGMA, BALANCE_TIME_S = 0.015, 5.0      # per channel
 LATERAL_FIELD_SHIFT_PX = 16          # the y displacement is the x field shifted this far: independent of it
 
 
@@ -129,6 +134,25 @@ def draw_kinect_device(camera, rng):
     offsets = [(du, dv) for du in reach for dv in reach if 1 <= math.hypot(du, dv) <= COLOUR_OFFSET_MAX_PX]
     colour_offset = tuple(int(d) for d in offsets[rng.integers(len(offsets))])
     return KinectDevice(camera, CORRELATION_BLUR_PX, offset.astype(np.float32), grid, radial, colour_offset)
+
+
+class ColourDrift:
+    """The colour's gains of a real device over time: exposure and white balance, from rng."""
+
+    def __init__(self, rng):
+        self._rng = rng
+        self._time_s = None
+        sigma = np.array([EXPOSURE_SIGMA] + 3 * [BALANCE_SIGMA])
+        self._sigma, self._time = sigma, np.array([EXPOSURE_TIME_S] + 3 * [BALANCE_TIME_S])
+        self._log_gains = sigma * rng.standard_normal(4)       # drawn from the stationary spread
+
+    def gains(self, time_s):
+        """The red, green and blue gains at time_s (not before the last call's)."""
+        if self._time_s is not None:
+            keep = np.exp(-max(time_s - self._time_s, 0.0) / self._time)
+            self._log_gains = keep * self._log_gains + self._sigma * np.sqrt(1 - keep * keep) * self._rng.standard_normal(4)
+        self._time_s = time_s
+        return np.exp(self._log_gains[0] + self._log_gains[1:])
 
 
 @functools.lru_cache(maxsize=4)

@@ -125,7 +125,7 @@ class SimWorld:
         if self._arm is not None:
             self._offsets_at_capture[self.time_s] = self._arm.offsets
         frame = Frame(depth_mm=self._noise.depth_mm(self._depth_noise_free) if depth else None,
-                      rgb=self._noise.colour(self._rgb_noise_free), time_s=self.time_s, index=self._frame_index)
+                      rgb=self._noise.colour(self._rgb_noise_free, self.time_s), time_s=self.time_s, index=self._frame_index)
         self._frame_index += 1
         return frame
 

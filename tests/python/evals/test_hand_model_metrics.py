@@ -28,20 +28,32 @@ def test_mesh_samples_are_uniform_over_the_area():
     assert np.all(samples[:, 2] == 0)
 
 
+def about_z(angle):
+    return np.array([[np.cos(angle), -np.sin(angle), 0], [np.sin(angle), np.cos(angle), 0], [0, 0, 1]])
+
+
 def test_precision_is_the_spread_of_repeats_and_accuracy_the_error_of_distances():
+    # The hand rings along x by 0.5 mm (rms) and about z by 0.1 degrees (rms) while it is measured: the
+    # precision holds that motion, the error spread only the tracker's noise.
     rng = np.random.default_rng(2)
     poses = []
     for k in range(8):
         true = np.array([0.01 * k, 0.02 * (k % 2), 0.7])
-        points = true + rng.normal(0, [0.0002, 0.0004, 0.0001], (2000, 3))
-        angles = rng.normal(0, np.radians(0.05), 2000)
-        rotations = [np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]]) for a in angles]
-        poses.append({"points": points, "rotations": rotations, "true_point": true})
+        phase = rng.uniform(0, 2 * np.pi, 2000)
+        ringing = np.outer(np.sqrt(2) * 0.0005 * np.sin(phase), [1, 0, 0])
+        true_angles = np.sqrt(2) * np.radians(0.1) * np.sin(phase)
+        points = true + ringing + rng.normal(0, [0.0002, 0.0004, 0.0001], (2000, 3))
+        angles = true_angles + rng.normal(0, np.radians(0.05), 2000)
+        poses.append({"points": points, "rotations": [about_z(a) for a in angles], "true_point": true,
+                      "true_points": true + ringing, "true_rotations": [about_z(a) for a in true_angles]})
     figures = precision_and_accuracy(poses)
-    assert figures["precision_mm_xyz"] == pytest.approx([0.2, 0.4, 0.1], rel=0.05)
-    assert figures["precision_mm"] == pytest.approx(0.4, rel=0.05)
-    assert figures["precision_deg_xyz"][2] == pytest.approx(0.05, rel=0.05)
-    assert figures["precision_deg"] == pytest.approx(0.05, rel=0.05)
+    assert figures["precision_mm_xyz"] == pytest.approx([np.hypot(0.2, 0.5), 0.4, 0.1], rel=0.05)
+    assert figures["precision_mm"] == pytest.approx(np.hypot(0.2, 0.5), rel=0.05)
+    assert figures["precision_deg_xyz"][2] == pytest.approx(np.hypot(0.05, 0.1), rel=0.05)
+    assert figures["error_spread_mm_xyz"] == pytest.approx([0.2, 0.4, 0.1], rel=0.05)
+    assert figures["error_spread_mm"] == pytest.approx(0.4, rel=0.05)
+    assert figures["error_spread_deg_xyz"][2] == pytest.approx(0.05, rel=0.05)
+    assert figures["error_spread_deg"] == pytest.approx(0.05, rel=0.05)
     assert figures["accuracy_mm"] < 0.05  # the means of 2000 repeats fall within 10 um of the truth
 
 

@@ -8,7 +8,9 @@ import pytest
 from amb_harness.metrics.depth_noise import correlation_length_px, edge_straying_px, fixed_pattern_rms, temporal_sigma
 from amb_harness.sim.kinect import axial_sigma_m
 from amb_harness.sim.kinect_device import lateral_sigma_px
-from amb_harness.sim.noise_targets import board_edge_columns, edge_board_world, flat_wall_world, wall_depths_m
+from amb_harness.sim.noise_targets import (
+    CENTRE_PATCH, board_edge_columns, edge_board_world, flat_wall_world, wall_depths_m
+)
 
 FRAMES = 6
 
@@ -95,3 +97,20 @@ def test_the_colour_is_registered_to_the_depth_only_to_within_its_drawn_offset(d
 
     assert last_across(board_depth) - last_across(board_colour) == du
     assert first_down(board_depth) - first_down(board_colour) == dv
+
+
+@pytest.mark.parametrize("realism", ["ideal", "real"])
+def test_a_real_devices_exposure_and_white_balance_wander(description, realism):
+    with flat_wall_world(description, 1.0, realism=realism) as world:
+        means = []
+        for _ in range(40):                      # frames 2 s apart, about the exposure's own time
+            means.append(world.capture(depth=False).rgb[CENTRE_PATCH].reshape(-1, 3).mean(axis=0))
+            world.advance(2.0)
+    log_means = np.log(np.array(means))
+    brightness = log_means.mean(axis=1).std()
+    balance = (log_means[:, 0] - log_means[:, 1]).std()
+    if realism == "ideal":
+        assert brightness < 0.002 and balance < 0.002
+    else:   # 3 % exposure and 1.5 % per channel (ColourDrift), estimated from 40 correlated frames
+        assert 0.012 < brightness < 0.07
+        assert 0.008 < balance < 0.045

@@ -131,7 +131,7 @@ class BoxWorld:
     def render(self, camera):
         """The colour image of "front" or "top" with the camera's noise (uint8 RGB)."""
         self._cameras[camera].render(self.data, self._rgb, self._depth)
-        return self._noise.colour(self._rgb)
+        return self._noise.colour(self._rgb, self.time_s)
 
     def T_world_camera(self, camera):
         """The camera's frame (x right, y down, z forward) in the world."""
