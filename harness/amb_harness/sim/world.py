@@ -103,7 +103,7 @@ class SimWorld:
         `real` the arm's play and deflection on top, as they were at the frame captured at time_s (None: now). For scoring a frame after a run from the readings noted with it."""
         self.truth_reads += 1
         motors = np.asarray(readings, dtype=np.float64) + self._profiles.offsets
-        return self._links(motors, None if time_s is None else self._offsets_at(time_s))
+        return self._links(motors, None if self._arm is None or time_s is None else self._offsets_at(time_s))
 
     def _offsets_at(self, time_s):
         """The arm's errors as they were at the frame captured at time_s (to within a microsecond)."""

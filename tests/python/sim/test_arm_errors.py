@@ -129,8 +129,9 @@ def test_the_links_do_not_depend_on_the_steps_time_was_advanced_by(make_world):
     np.testing.assert_allclose(fine.true_positions(), coarse.true_positions(), atol=1e-5)
 
 
-def test_true_links_of_a_captured_frames_readings_are_that_frames_truth(make_world):
-    world = make_world(seed=6, realism="real")
+@pytest.mark.parametrize("realism", ["ideal", "real"])
+def test_true_links_of_a_captured_frames_readings_are_that_frames_truth(make_world, realism):
+    world = make_world(seed=6, realism=realism)
     world.command(world.measured_positions() + 0.05)
     noted = []
     for _ in range(10):
@@ -140,8 +141,9 @@ def test_true_links_of_a_captured_frames_readings_are_that_frames_truth(make_wor
     world.advance(1.0)
     for time_s, readings, truth in noted:
         np.testing.assert_allclose(world.true_links(readings, time_s), truth, atol=1e-12)
-    with pytest.raises(ValueError, match="no frame was captured at"):
-        world.true_links(noted[0][1], noted[0][0] + 0.5)
+    if realism == "real":                    # the arm's errors of a frame are kept only for frames captured
+        with pytest.raises(ValueError, match="no frame was captured at"):
+            world.true_links(noted[0][1], noted[0][0] + 0.5)
 
 
 @pytest.mark.parametrize("text, message", [
