@@ -16,7 +16,8 @@ the hand, not the model frame's far-away origin).
   the precision, as it was in the thesis's; error_spread is the same spread of each measurement's error
   against the hand's true pose in its frame: the tracker's own.
 - accuracy (the mean absolute error when measuring known values): the distances between all pairs of the
-  8 test points, measured against true (the thesis: 2 mm, with a spare hand on a table).
+  8 test points, each the mean of its 10 measurements, against the distances between the hand's mean true
+  points over the same frames (the thesis: 2 mm, with a spare hand on a table, measured with a ruler).
 
 The same is measured for the thesis's own method (every addition beyond it off, in the model and in the
 tracker): its hand model is rebuilt from the same find_hand and centre files (--resume with overrides) in

@@ -24,7 +24,8 @@ def precision_and_accuracy(poses):
     """Sec. 4.3.2's figures from track_test_poses' poses: the precision, the spread of the measurements at
     each test pose (the thesis's, which a hand that still moves at rest adds to), per camera axis and
     averaged over the poses; the same spread of the measurements' errors against their truths (the
-    tracker's own: error_spread); and the accuracy, from the distances between the poses' mean points."""
+    tracker's own: error_spread); and the accuracy, the error of the distances between the poses' mean
+    measured points against those between their mean true points (over the same frames)."""
     position_std, rotation_std, error_std, rotation_error_std = [], [], [], []
     for pose in poses:
         if len(pose["points"]) < 2:
@@ -41,7 +42,7 @@ def precision_and_accuracy(poses):
     error_axes = 1000 * np.mean(error_std, axis=0)
     rotation_error_axes = np.degrees(np.mean(rotation_error_std, axis=0))
     measured = [pose["points"].mean(axis=0) for pose in poses]
-    true = [pose["true_point"] for pose in poses]
+    true = [pose["true_points"].mean(axis=0) for pose in poses]
     errors = [abs(np.linalg.norm(measured[i] - measured[j]) - np.linalg.norm(true[i] - true[j]))
               for i in range(len(poses)) for j in range(i + 1, len(poses))]
     distances = [np.linalg.norm(true[i] - true[j]) for i in range(len(poses)) for j in range(i + 1, len(poses))]

@@ -62,8 +62,8 @@ def track_test_poses(world, tracker):
     """Moves the arm through the test poses of Sec. 4.3.2 (Fig. 4.12), 2 x 2 x 2 steps of
     TRACKING_GRID_STEP_RAD of the first three centring joints about where it is, tracking every frame;
     at each pose, at rest, TRACKING_REPEATS frames are measured. Returns per test pose the measured
-    (point, rotation) of the model's centroid and their truths (an arm at rest may still ring), the true
-    point at the first of them, and the frames lost. The model frame's
+    (point, rotation) of the model's centroid and their truths (an arm at rest may still ring), and the
+    frames lost. The model frame's
     place in the hand's is taken from the truth at the start (the tracker's pose there and the true hand
     pose)."""
     description = world.description
@@ -96,6 +96,5 @@ def track_test_poses(world, tracker):
         poses.append({"points": np.array([(T @ centroid)[:3] for _, T in measured]),
                       "rotations": [T[:3, :3] for _, T in measured],
                       "true_points": np.array([(truth @ centroid)[:3] for truth, _ in measured]).reshape(-1, 3),
-                      "true_rotations": [truth[:3, :3] for truth, _ in measured],
-                      "true_point": (seen[0][0].T_cam_hand @ T_hand_model @ centroid)[:3]})
+                      "true_rotations": [truth[:3, :3] for truth, _ in measured]})
     return poses, lost

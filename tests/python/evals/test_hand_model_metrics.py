@@ -44,7 +44,7 @@ def test_precision_is_the_spread_of_repeats_and_accuracy_the_error_of_distances(
         true_angles = np.sqrt(2) * np.radians(0.1) * np.sin(phase)
         points = true + ringing + rng.normal(0, [0.0002, 0.0004, 0.0001], (2000, 3))
         angles = true_angles + rng.normal(0, np.radians(0.05), 2000)
-        poses.append({"points": points, "rotations": [about_z(a) for a in angles], "true_point": true,
+        poses.append({"points": points, "rotations": [about_z(a) for a in angles],
                       "true_points": true + ringing, "true_rotations": [about_z(a) for a in true_angles]})
     figures = precision_and_accuracy(poses)
     assert figures["precision_mm_xyz"] == pytest.approx([np.hypot(0.2, 0.5), 0.4, 0.1], rel=0.05)
