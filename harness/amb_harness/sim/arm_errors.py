@@ -38,13 +38,13 @@ their paths in samples PATH_SAMPLE_S apart (follow): the operator is exact for a
 samples, so a reversal is cut short by at most half the motor's acceleration times the sample time
 squared, micro-radians; each sample takes tau at the links' pose then, g'' as the change of g's mean
 speed over the sample, I at the pose of at most INERTIA_UPDATE_S before, and steps d exactly for that
-sample's constant drive. At power-on the arm
-has been at rest long enough to have sagged and for gravity to have taken up the play it loads past the
-preload (q found by fixed-point iteration to FIXED_POINT_TOLERANCE_RAD); the rest of the links sit behind
-their motors as if these had last moved up.
-The parameters are a robot's own, in simulation.toml beside its description (`[arm]`
-preload_torque_nm and damping_ratio; one `[[joint]]` per joint with its name, and backlash_rad and stiffness_nm_per_rad,
-or for a prismatic joint backlash_m and stiffness_n_per_m, its force in newtons).
+sample's constant drive. At power-on the arm has been at rest long enough to have sagged and for gravity
+to have taken up the play it loads past the preload (q found by fixed-point iteration to
+FIXED_POINT_TOLERANCE_RAD); the rest of the links sit behind their motors as if these had last moved up.
+
+The parameters are a robot's own, in simulation.toml beside its description (`[arm]` preload_torque_nm
+and damping_ratio; one `[[joint]]` per joint with its name, and backlash_rad and stiffness_nm_per_rad, or
+for a prismatic joint backlash_m and stiffness_n_per_m, its force in newtons).
 """
 import math
 import tomllib
@@ -141,6 +141,7 @@ class ArmErrors:
         self._gear_speed = np.zeros_like(self._motors)
         self._w2 = parameters.stiffness_nm_per_rad / self._joint_inertias(self._motors + self.offsets)
         self._since_inertia_s = 0.0
+        self._transition = None       # (sample time, the oscillators' transition over it)
 
     @property
     def offsets(self):
@@ -166,6 +167,9 @@ class ArmErrors:
             if self._since_inertia_s >= INERTIA_UPDATE_S:
                 self._w2 = p.stiffness_nm_per_rad / self._joint_inertias(self._motors + self.offsets)
                 self._since_inertia_s = 0.0
+                self._transition = None
+            if self._transition is None or self._transition[0] != sample_s:
+                self._transition = (sample_s, self._oscillator_transition(sample_s))
             pushed = np.clip(self._play + self._motors - motors, -half, half)
             q = motors + pushed + self._deflection
             tau = self.gravity_torques(q)
@@ -173,7 +177,7 @@ class ArmErrors:
             play = np.clip(pushed - slide, -half, half)
             gear_speed = (motors + play - self._motors - self._play) / sample_s
             gear_acceleration = (gear_speed - self._gear_speed) / sample_s
-            self._ring(tau, gear_acceleration, self._w2, sample_s)
+            self._ring(tau, gear_acceleration)
             self._motors, self._play, self._gear_speed = motors, play, gear_speed
 
     def _joint_inertias(self, q):
@@ -183,17 +187,23 @@ class ArmErrors:
         mujoco.mj_fullM(self._model, self._inertia, self._data.qM)
         return self._inertia[self._dofs, self._dofs]
 
-    def _ring(self, tau, gear_acceleration, w2, dt):
-        """Steps every deflection d over dt exactly, for a drive held constant over it: about the rest
-        point d* = -tau / k - g'' / w^2, (d - d*, d') turns by the damped oscillator's own transition."""
-        p = self.parameters
-        w, zeta = np.sqrt(w2), p.damping_ratio
+    def _oscillator_transition(self, dt):
+        """The damped oscillators' transition over dt, per joint: (d - d*, d') -> [[a, b], [c, e]] (d - d*, d')."""
+        w2, zeta = self._w2, self.parameters.damping_ratio
+        w = np.sqrt(w2)
         damped = w * math.sqrt(1.0 - zeta * zeta)
-        decay, c, s = np.exp(-zeta * w * dt), np.cos(damped * dt), np.sin(damped * dt)
-        rest = -tau / p.stiffness_nm_per_rad - gear_acceleration / w2
+        decay, cosine, sine = np.exp(-zeta * w * dt), np.cos(damped * dt), np.sin(damped * dt)
+        return (decay * (cosine + zeta * w / damped * sine), decay * sine / damped,
+                -decay * w2 / damped * sine, decay * (cosine - zeta * w / damped * sine))
+
+    def _ring(self, tau, gear_acceleration):
+        """Steps every deflection d over a sample exactly, for a drive held constant over it: about the rest
+        point d* = -tau / k - g'' / w^2, (d - d*, d') turns by the damped oscillator's own transition."""
+        a, b, c, e = self._transition[1]
+        rest = -tau / self.parameters.stiffness_nm_per_rad - gear_acceleration / self._w2
         y, rate = self._deflection - rest, self._deflection_rate
-        self._deflection = rest + decay * ((c + zeta * w / damped * s) * y + s / damped * rate)
-        self._deflection_rate = decay * (-w2 / damped * s * y + (c - zeta * w / damped * s) * rate)
+        self._deflection = rest + a * y + b * rate
+        self._deflection_rate = c * y + e * rate
 
     def _sagged(self, motors, play):
         """The links at rest: q = m + o - tau(q) / k, by fixed-point iteration from q = m."""

@@ -100,7 +100,8 @@ class SimWorld:
 
     def true_links(self, readings, time_s=None):
         """The links' true angles when the encoders read `readings`: readings + the homing offsets, and at
-        `real` the arm's play and deflection on top, as they were at the frame captured at time_s (None: now). For scoring a frame after a run from the readings noted with it."""
+        `real` the arm's play and deflection on top, as they were at the frame captured at time_s (None: now).
+        For scoring a frame after a run from the readings noted with it."""
         self.truth_reads += 1
         motors = np.asarray(readings, dtype=np.float64) + self._profiles.offsets
         return self._links(motors, None if self._arm is None or time_s is None else self._offsets_at(time_s))
