@@ -59,14 +59,19 @@ def wall_depths_m(world, frames):
 
 def board_edge_columns(world, frames, distance_m):
     """Per frame (one 1/30 s apart) and row of EDGE_ROWS, the column of the board's last pixel before its
-    edge: the end of the run of readings nearer than halfway to the wall, from EDGE_SEARCH_PX left of the
-    image centre; a lost reading ends the run, as it ends the board in the image."""
-    halfway_mm = 1000 * (distance_m + 0.5 * BOARD_WALL_BEHIND_M)
-    centre = world.description.camera.width // 2
+    edge in the measured depth (board_edge_of)."""
     columns = []
     for _ in range(frames):
-        window = world.capture().depth_mm[EDGE_ROWS, centre - EDGE_SEARCH_PX:centre + EDGE_SEARCH_PX]
-        board = (window > 0) & (window < halfway_mm)
-        columns.append(centre - EDGE_SEARCH_PX - 1 + np.argmin(board, axis=1))
+        columns.append(board_edge_of(world.capture().depth_mm / 1000.0, distance_m))
         world.advance(1 / 30)
     return np.array(columns, dtype=np.float64)
+
+
+def board_edge_of(depth_m, distance_m):
+    """Per row of EDGE_ROWS of a depth image (metres, 0: no reading), the column of the board's last pixel:
+    the end of the run of readings nearer than halfway to the wall, from EDGE_SEARCH_PX left of the image
+    centre; a lost reading ends the run, as it ends the board in the image."""
+    centre = depth_m.shape[1] // 2
+    window = depth_m[EDGE_ROWS, centre - EDGE_SEARCH_PX:centre + EDGE_SEARCH_PX]
+    board = (window > 0) & (window < distance_m + 0.5 * BOARD_WALL_BEHIND_M)
+    return centre - EDGE_SEARCH_PX - 1 + np.argmin(board, axis=1)

@@ -9,7 +9,7 @@ from amb_harness.metrics.depth_noise import correlation_length_px, edge_straying
 from amb_harness.sim.kinect import axial_sigma_m
 from amb_harness.sim.kinect_device import lateral_sigma_px
 from amb_harness.sim.noise_targets import (
-    CENTRE_PATCH, board_edge_columns, edge_board_world, flat_wall_world, wall_depths_m
+    CENTRE_PATCH, board_edge_columns, board_edge_of, edge_board_world, flat_wall_world, wall_depths_m
 )
 
 FRAMES = 6
@@ -54,7 +54,7 @@ def test_the_fixed_pattern_is_millimetres_at_1_to_2_m_and_the_devices_own(descri
 def test_an_edge_strays_by_the_lateral_noise_of_its_surfaces_angle(description, degrees):
     with edge_board_world(description, 1.0, np.radians(degrees), realism="real") as world:
         columns = board_edge_columns(world, FRAMES, 1.0)
-        true_columns = board_edge_columns_of(world.frame_truth().depth_noise_free_m)
+        true_columns = board_edge_of(world.frame_truth().depth_noise_free_m, 1.0)
     assert np.abs(columns.mean(axis=0) - true_columns).mean() < 1.0   # about the true edge
     assert edge_straying_px(columns) == pytest.approx(float(lateral_sigma_px(np.radians(degrees))), rel=0.2)
 
@@ -67,15 +67,6 @@ def test_the_surface_angle_is_that_of_the_nearer_surface_at_an_edge(description)
         last = np.array([centre - 40 + np.flatnonzero(depth[r, centre - 40:centre + 40] < 1.5).max() for r in row])
         angles = world.kinect_device._surface_angles(depth, row, last)
     np.testing.assert_allclose(np.degrees(angles), 60.0, atol=1.0)
-
-
-def board_edge_columns_of(depth_m):
-    """The noise-free edge: per row of the measured band, the board's last pixel (depth nearer than 1.5 m)."""
-    from amb_harness.sim.noise_targets import EDGE_ROWS, EDGE_SEARCH_PX
-    centre = depth_m.shape[1] // 2
-    window = depth_m[EDGE_ROWS, centre - EDGE_SEARCH_PX:centre + EDGE_SEARCH_PX]
-    board = (window > 0) & (window < 1.5)
-    return centre - EDGE_SEARCH_PX - 1 + np.argmin(board, axis=1)
 
 
 def test_the_colour_is_registered_to_the_depth_only_to_within_its_drawn_offset(description):
