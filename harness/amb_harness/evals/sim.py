@@ -147,12 +147,12 @@ def _against_the_thesis(robot_file, description, first_seed, realism):
         measured = {}
 
         def track(run, world, camera, folder=folder):
-            tracker = amb_core.HandTracker.from_models(robot_file, str(folder), THESIS_HAND_MODEL)
-            measured["poses"], _ = track_test_poses(world, tracker)
+            if run.result["ok"]:
+                tracker = amb_core.HandTracker.from_models(robot_file, str(folder), THESIS_HAND_MODEL)
+                measured["poses"], _ = track_test_poses(world, tracker)
 
         run = run_chain(robot_file, seed, False, folder, HAND_MODEL_LAYERS, THESIS_HAND_MODEL, fresh=True,
-                        score=lambda run, world, camera: run.result["ok"] and track(run, world, camera),
-                        realism=realism)
+                        score=track, realism=realism)
         repeatability.append(measure_arm(description, seed, THESIS_REPETITIONS, realism)["repeatability_mm"])
         if not run.result["ok"]:
             failures[run.result["failed_layer"]] = failures.get(run.result["failed_layer"], 0) + 1
