@@ -17,6 +17,7 @@ from amb_harness.support.core import amb_core
 EDGE_SPACING_M = 0.003
 HOLD_DEPTH_M = 0.025
 MAX_EDGE_POINTS = 2048
+LINE_END_CANDIDATES = 4     # edge points tried at each end of a design line for its hinge
 PLACEMENT_ERROR_M = 0.0015      # the holding arm puts the box within this (one standard deviation) ...
 PLACEMENT_ERROR_RAD = math.radians(0.5)   # ... and this of where it was sent
 SEARCH = dict(half_range_xy_m=0.01, half_range_z_m=0.01, half_range_rotation_rad=0.03, min_fitness=0.3,
@@ -101,10 +102,18 @@ class BoxSession:
         return int(np.argmin(np.linalg.norm(self.points - np.asarray(box_point), axis=1)))
 
     def hinge_of_line(self, line):
-        """The potential hinge of a design line: the edge points nearest its ends, ordered."""
-        a, b = self.design_to_box([line.a, line.b])
-        i, j = self.edge_point_of(a), self.edge_point_of(b)
-        return (min(i, j), max(i, j))
+        """The potential hinge of a design line: the edge points nearest its ends, ordered. Where the
+        outline is measured a little off, the nearest pair can cut a corner of the contour; then the
+        nearest pair among the LINE_END_CANDIDATES nearest each end that the model takes as a hinge."""
+        ends = self.design_to_box([line.a, line.b])
+        distances = [np.linalg.norm(self.points - end, axis=1) for end in ends]
+        nearest = [np.argsort(d)[:LINE_END_CANDIDATES] for d in distances]
+        pairs = sorted(((distances[0][i] + distances[1][j], (min(i, j), max(i, j)))
+                        for i in nearest[0] for j in nearest[1]), key=lambda pair: pair[0])
+        for _, hinge in pairs:
+            if self.is_valid_hinge(hinge):
+                return (int(hinge[0]), int(hinge[1]))
+        return pairs[0][1]
 
     def is_valid_hinge(self, hinge):
         """Whether the model takes (first, second) as a hinge: inside the outline, cutting off a face."""
