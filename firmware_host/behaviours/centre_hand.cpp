@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "unidirectional_move.hpp"
+
 namespace amb::host {
 
 Status CentreHand::create(const CentreHandConfig &config, std::unique_ptr<CentreHand> &out) {
@@ -64,14 +66,22 @@ Status CentreHand::run(Robot &robot, Camera &camera, CentringResult &result, con
             input.limits.push_back(config_.jacobian.limits[j]);
         }
         pass.step = centring_step(input);
-        std::vector<double> targets = positions;
-        for (std::size_t i = 0; i < config_.jacobian.joints.size(); ++i) targets[config_.jacobian.joints[i]] = pass.step.target_rad[i];
-        for (std::size_t j = 0; j < targets.size(); ++j)
-            if (!config_.jacobian.limits[j].contains(targets[j]))
+        // Each joint arrives from the side its exploratory move went, so its play sits where J was measured.
+        UnidirectionalMove step{positions, {}, {}, config_.jacobian.take_up_rad};
+        for (std::size_t i = 0; i < config_.jacobian.joints.size(); ++i) {
+            step.targets[config_.jacobian.joints[i]] = pass.step.target_rad[i];
+            if (pass.jacobian.directions[i] == 0) continue;
+            step.joints.push_back(config_.jacobian.joints[i]);
+            step.directions.push_back(pass.jacobian.directions[i]);
+        }
+        for (std::size_t j = 0; j < step.targets.size(); ++j)
+            if (!config_.jacobian.limits[j].contains(step.targets[j]))
                 return Status::error(Status::Code::out_of_limits, "centre hand: the step would take " + robot.joint_name(j) +
                                                                       " out of its limits");
-        if (Status s = robot.command_positions(targets.data(), config_.jacobian.max_speeds_rad_s.data()); !s) return s;
-        if (Status s = robot.wait_until_settled(20.0); !s) return s;
+        if (Status s = move_unidirectionally(robot, step, config_.jacobian.limits, config_.jacobian.max_speeds_rad_s, 20.0); !s)
+            return s;
+        // The arm rings after the step: the wave waits until the hand is still where the step aimed it.
+        if (Status s = build_jacobian_->wait_until_still(camera, centre_u, centre_v); !s) return s;
         result.iterations.push_back(pass);
 
         if (Status s = locate_->locate(robot, camera, location); !s) return s;

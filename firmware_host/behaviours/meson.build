@@ -7,6 +7,7 @@ host_behaviours_lib = static_library('ambhost_behaviours',
   'centring_step.cpp',
   'image_jacobian.cpp',
   'locate_hand_with_wave.cpp',
+  'unidirectional_move.cpp',
   'wave_episode.cpp',
   # Sec. 4.2.3: building the hand's model while the wrist turns, tracking it
   'build_hand_model.cpp',

@@ -77,7 +77,10 @@ const std::vector<Key<CentreSettings>> &centre_keys() {
         {"max_step_rad", &S::max_step_rad, positive},
         {"search_radius_px", &S::search_radius_px, at_least_one},
         {"min_score", &S::min_score, fraction},
-        {"frames_after_move", &S::frames_after_move, at_least_one},
+        {"still_frames", &S::still_frames, at_least_one},
+        {"still_px", &S::still_px, non_negative},
+        {"max_settle_frames", &S::max_settle_frames, at_least_one},
+        {"take_up_rad", &S::take_up_rad, non_negative},
     };
     return keys;
 }

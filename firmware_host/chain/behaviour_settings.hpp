@@ -57,7 +57,10 @@ struct CentreSettings {
     double max_step_rad = 0.5;           // no joint moves further in one step
     int search_radius_px = 40;           // template search after an exploratory move
     double min_score = 0.6;              // zero-mean NCC below this: the hand is lost
-    int frames_after_move = 2;           // frames grabbed after settling
+    int still_frames = 6;                // the hand is at rest after a move when this many successive matches ...
+    double still_px = 0.5;               // ... lie within this of each other (image_jacobian.hpp)
+    int max_settle_frames = 90;          // frames watched at most for that
+    double take_up_rad = 0.03;           // each joint arrives from its move's side, from this short of it; 0: straight
 };
 
 struct HandModelSettings {

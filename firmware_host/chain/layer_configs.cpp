@@ -59,7 +59,10 @@ CentreHandConfig centre_hand_config(const RobotConfig &robot, const amb_intrinsi
     c.jacobian.step_rad = centre.exploratory_step_rad;
     c.jacobian.search_radius_px = centre.search_radius_px;
     c.jacobian.min_score = centre.min_score;
-    c.jacobian.frames_after_move = centre.frames_after_move;
+    c.jacobian.still_frames = centre.still_frames;
+    c.jacobian.still_px = centre.still_px;
+    c.jacobian.max_settle_frames = centre.max_settle_frames;
+    c.jacobian.take_up_rad = centre.take_up_rad;
     c.gain = centre.gain;
     c.epsilon_hand_px = centre.epsilon_hand_px;
     c.max_iterations = centre.max_iterations;

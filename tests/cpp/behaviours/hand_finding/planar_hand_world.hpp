@@ -2,7 +2,9 @@
 // "hand" is a textured patch on a textured wall. Four arm joints move the patch through a known, mildly
 // nonlinear map; the wrist joint swings it along a diagonal; an optional distractor patch moves on its
 // own. Joints move at their speed limits; time advances 1/30 s per grab and as needed to settle. Every
-// command is checked against the limits, and one outside them is refused and remembered.
+// command is checked against the limits, and one outside them is refused and remembered. With play_rad,
+// the arm's joints have gear play: a link stays where it is until its motor, which the robot reads, has
+// crossed the play and pushes it.
 #pragma once
 
 #include <algorithm>
@@ -77,14 +79,20 @@ public:
         const double v = 100 + 30 * q[0] + 150 * q[1] + 50 * q[2] - 70 * q[3] - 20 * q[1] * q[1];
         return {u + 60.0 * q[kWrist], v - 45.0 * q[kWrist]};  // the wrist swings the hand along a diagonal
     }
+    // The links' angles: the motors' and the play each is off by.
+    std::array<double, kJoints> links() const {
+        std::array<double, kJoints> q = position_;
+        for (std::size_t j = 0; j < kJoints; ++j) q[j] += play_[j];
+        return q;
+    }
     // The hand's centre, pixels.
     std::array<double, 2> hand_centre() const {
-        const auto c = hand_corner(position_);
+        const auto c = hand_corner(links());
         return {c[0] + hand_.texture.width / 2.0, c[1] + hand_.texture.height / 2.0};
     }
     // The true box (x, y, width, height) of the hand.
     std::array<double, 4> hand_box() const {
-        const auto c = hand_corner(position_);
+        const auto c = hand_corner(links());
         return {c[0], c[1], double(hand_.texture.width), double(hand_.texture.height)};
     }
 
@@ -97,6 +105,7 @@ public:
     double time() const { return time_; }
     int refused_commands() const { return refused_; }
     double noise_grey = 2.0;
+    double play_rad = 0.0;  // each arm joint's play, the whole width
 
     // ---- Robot ----
     std::size_t joint_count() const override { return kJoints; }
@@ -150,7 +159,10 @@ private:
     void advance(double dt) {
         for (std::size_t j = 0; j < kJoints; ++j) {
             const double step = speed_[j] * dt, error = target_[j] - position_[j];
-            position_[j] += std::clamp(error, -step, step);
+            const double moved = std::clamp(error, -step, step);
+            position_[j] += moved;
+            // The play operator: the link keeps its angle while it lies within half the play of its motor.
+            if (j != kWrist) play_[j] = std::clamp(play_[j] - moved, -0.5 * play_rad, 0.5 * play_rad);
         }
         time_ += dt;
     }
@@ -166,7 +178,7 @@ private:
             const auto c = distractor(*this);
             paste(distractor_.texture, c[0], c[1], image);
         }
-        const auto c = hand_corner(position_);
+        const auto c = hand_corner(links());
         paste(hand_.texture, c[0], c[1], image);
         std::normal_distribution<double> noise(0.0, noise_grey);
         for (std::size_t i = 0; i < image.size(); ++i) {
@@ -178,7 +190,7 @@ private:
     Texture wall_;
     Patch hand_, distractor_;
     std::vector<host::JointConfig> joints_;
-    std::array<double, kJoints> position_{}, target_{}, speed_{1, 1, 1, 1, 1};
+    std::array<double, kJoints> position_{}, target_{}, speed_{1, 1, 1, 1, 1}, play_{};
     double time_ = 0.0;
     int refused_ = 0;
     std::uint64_t frames_ = 0;

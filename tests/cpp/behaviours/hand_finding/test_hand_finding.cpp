@@ -251,6 +251,61 @@ TEST(CentreHand, BringsTheHandToTheCentreWithinThreeIterations) {
     EXPECT_EQ(world.refused_commands(), 0);
 }
 
+// The Jacobian's columns against the world's own derivative of the hand's corner at the links' angles:
+// the measured column's part along the true one, the farthest from 1 of the four.
+double worst_column_ratio(const amb::host::ImageJacobian &measured, const std::array<double, amb::test::kJoints> &links) {
+    double worst = 1.0;
+    for (std::size_t j = 0; j < 4; ++j) {
+        auto ahead = links, behind = links;
+        ahead[j] += 1e-6, behind[j] -= 1e-6;
+        const auto a = PlanarHandWorld::hand_corner(ahead), b = PlanarHandWorld::hand_corner(behind);
+        const double du = (a[0] - b[0]) / 2e-6, dv = (a[1] - b[1]) / 2e-6;
+        const double along = (measured.columns[j] * du + measured.columns[4 + j] * dv) / (du * du + dv * dv);
+        if (std::abs(along - 1.0) > std::abs(worst - 1.0)) worst = along;
+    }
+    return worst;
+}
+
+TEST(CentreHand, TakesUpThePlayOfGearedJointsBeforeMeasuringAndStepping) {
+    // Play of 0.03 rad against exploratory moves of 0.05: a column measured from a move that first crosses
+    // the play comes out 40 % short. Taking up the play first measures each column within a few percent
+    // and brings the hand to the centre within three iterations.
+    for (const double take_up : {0.0, 0.04}) {
+        PlanarHandWorld world;
+        world.play_rad = 0.03;
+        world.position() = {-0.35, 0.3, 0.1, -0.2, 0.0};
+        // Each arm joint's link at the upper end of its play: the first exploratory move (upwards) crosses it.
+        amb::host::CentreHandConfig config = centre_config(world);
+        for (std::size_t j = 0; j < 4; ++j) {
+            std::vector<double> targets(world.position().begin(), world.position().end());
+            for (const double move : {0.05, -0.05}) {  // up, then down to where it was
+                targets[j] += move;
+                ASSERT_TRUE(world.command_positions(targets.data(), config.jacobian.max_speeds_rad_s.data()).is_ok());
+                ASSERT_TRUE(world.wait_until_settled(5.0).is_ok());
+            }
+        }
+        const auto start_links = world.links();
+        config.jacobian.take_up_rad = take_up;
+        std::unique_ptr<amb::host::CentreHand> centre;
+        ASSERT_TRUE(amb::host::CentreHand::create(config, centre).is_ok());
+        amb::host::CentringResult result;
+        const amb::host::Status status = centre->run(world, world, result);
+        ASSERT_TRUE(status.is_ok()) << status.message();
+        ASSERT_FALSE(result.iterations.empty());
+        const double ratio = worst_column_ratio(result.iterations.front().jacobian, start_links);
+        const double error = std::hypot(world.hand_centre()[0] - 159.5, world.hand_centre()[1] - 119.5);
+        if (take_up == 0.0) {
+            EXPECT_LT(ratio, 0.75) << "without taking up the play a column should come out short";
+        } else {
+            EXPECT_NEAR(ratio, 1.0, 0.1);
+            EXPECT_TRUE(result.centred) << result.reason;
+            EXPECT_LE(result.iterations.size(), 3u);
+            EXPECT_LT(error, 10.0);
+        }
+        EXPECT_EQ(world.refused_commands(), 0);
+    }
+}
+
 TEST(CentreHand, StaysWithinTightLimitsWhereTheCentreIsOutOfReach) {
     PlanarHandWorld world;
     // Joint limits so tight around the start that the centre cannot be reached: every command must still
