@@ -46,7 +46,7 @@ Status IdentifyKinematics::make(const IdentifyKinematicsConfig &config, const st
                            std::to_string(initial_readings[i]) + ", outside its limits");
     if (!(config.sweep_fraction > 0) || !(config.max_sweep > 0) || !(config.speed_fraction > 0) ||
         !(config.max_sweep_speed > 0) || !(config.max_gain_error > 0) || !(config.limit_margin >= 0) ||
-        !(config.min_span_fraction > 0) || !(config.min_rotation_rad >= 0))
+        !(config.min_span_fraction > 0) || !(config.min_rotation_rad >= 0) || !(config.take_up >= 0))
         return invalid("IdentifyKinematics: sweep fractions, speeds and tolerances must be > 0");
     if (config.max_attempts < 1 || config.reference_frames < 1 || config.max_lost_frames < 1)
         return invalid("IdentifyKinematics: max_attempts, reference_frames and max_lost_frames must be >= 1");
@@ -86,6 +86,8 @@ void IdentifyKinematics::fail(const std::string &message) {
 void IdentifyKinematics::start_sweep(Command &command) {
     amb_axis_fit_reset(fit_.handle);
     sweep_poses_ = 0;
+    fitted_poses_ = 0;
+    move_start_reading_ = initial_[joint_];
     seen_in_phase_ = false;
     phase_ = Phase::up;
     const JointConfig &j = config_.joints[joint_];
@@ -118,11 +120,16 @@ bool IdentifyKinematics::observe(const HandObservation &hand, const std::vector<
 
     const double reading = readings[joint_];
     // Only converged alignments are measured with: those just before the tracker loses the hand are not.
-    if (hand.converged) {
+    const bool fitted_side = config_.take_up <= 0.0 ||
+                             (phase_ != Phase::down && reading - move_start_reading_ >= config_.take_up);
+    if (hand.converged && fitted_side) {
         if (amb_axis_fit_add(fit_.handle, hand.T_cam_hand.data(), reading) != AMB_OK) {
             fail(config_.joints[joint_].name + ": " + amb_axis_fit_last_error(fit_.handle));
             return false;
         }
+        ++fitted_poses_;
+    }
+    if (hand.converged) {
         if (sweep_poses_ == 0 || reading < lowest_reading_) {
             lowest_reading_ = reading;
             lowest_pose_ = hand.T_cam_hand;
@@ -138,6 +145,7 @@ bool IdentifyKinematics::observe(const HandObservation &hand, const std::vector<
     const bool turn = settled || (!hand.visible && seen_in_phase_ && phase_ != Phase::home);
     if (!turn) return false;
     seen_in_phase_ = false;
+    move_start_reading_ = reading;
     const JointConfig &j = config_.joints[joint_];
     if (phase_ == Phase::up) {
         const double reach = std::min(config_.max_sweep, config_.sweep_fraction * (j.limits.upper_rad - j.limits.lower_rad));
@@ -181,7 +189,7 @@ bool IdentifyKinematics::finish_sweep() {
     std::string problem;
     const double *hand = &T_cam_hand_reference_[0];
     const double reference_point[3] = {hand[3], hand[7], hand[11]};
-    if (id.reading_span < span_needed || sweep_poses_ < 3) {
+    if (id.reading_span < span_needed || fitted_poses_ < 3) {
         char text[96];
         std::snprintf(text, sizeof text, "the hand was tracked over %.3f of its readings, %.3f needed", id.reading_span,
                       span_needed);

@@ -10,7 +10,10 @@
 //      encoders are calibrated, a tracker's turns can be short in scale); the axis is oriented so that
 //      the measured motion follows the readings (Sec. 5.1.5: the measured angle may come out negative),
 //      and a sweep whose measured motion per reading is not 1 within max_gain_error, or that covered too
-//      little, is redone;
+//      little, is redone. A geared joint's link lags its encoder by half the play one way going up and the
+//      other way going down, so with take_up > 0 only the poses of the upward moves go into the fit, and
+//      only once the reading has gone take_up past where the move started (the play crossed): the fit
+//      then sees the link at one end of its play throughout (the endpoint screw still uses every pose);
 //   3. assembles the zero-reference model: the camera moves with the neck, so the neck's joints enter the
 //      chain first and in reverse (camera, tilt, pan, torso, shoulder ...), each with the axis the camera
 //      saw the hand turn about; the arm's joints follow in order.
@@ -48,6 +51,7 @@ struct IdentifyKinematicsConfig {
     int reference_frames = 30;         // frames averaged for the hand's reference pose
     int max_lost_frames = 300;         // frames without the hand at rest before giving up
     int max_poses_per_sweep = 20000;   // capacity of the axis fit
+    double take_up = 0.0;              // more than the joints' play (rad or m): fit one side (above); 0: every pose
 };
 
 // What was measured of one joint.
@@ -114,7 +118,9 @@ private:
     // The sweep's extreme tracked poses and readings, for the endpoint screw.
     std::array<double, 16> lowest_pose_{}, highest_pose_{};
     double lowest_reading_ = 0.0, highest_reading_ = 0.0;
-    int sweep_poses_ = 0;
+    int sweep_poses_ = 0;         // tracked poses of the sweep
+    int fitted_poses_ = 0;        // of them, those in the axis fit
+    double move_start_reading_ = 0.0;  // the reading where the sweep last turned
     bool seen_in_phase_ = false;  // the hand was tracked since the sweep last turned
     LibcoreComponent<amb_axis_fit> fit_;
     std::vector<JointIdentification> identified_;

@@ -139,6 +139,7 @@ const std::vector<Key<KinematicsSettings>> &kinematics_keys() {
         {"reference_frames", &S::reference_frames, at_least_one},
         {"max_lost_frames", &S::max_lost_frames, at_least_one},
         {"max_robot_time_s", &S::max_robot_time_s, positive},
+        {"take_up", &S::take_up, non_negative},
     };
     return keys;
 }

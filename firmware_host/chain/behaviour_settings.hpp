@@ -114,6 +114,7 @@ struct KinematicsSettings {
     int reference_frames = 30;          // frames averaged for the reference pose
     int max_lost_frames = 300;          // frames without the hand at rest before giving up
     double max_robot_time_s = 3600.0;   // the layer gives up after this much robot time
+    double take_up = 0.0;               // more than the joints' play: the fit sees one side (identify_kinematics.hpp)
 };
 
 struct BehaviourSettings {

@@ -147,6 +147,7 @@ IdentifyKinematicsConfig identify_kinematics_config(const RobotConfig &robot, co
     c.max_attempts = s.max_attempts;
     c.reference_frames = s.reference_frames;
     c.max_lost_frames = s.max_lost_frames;
+    c.take_up = s.take_up;
     return c;
 }
 

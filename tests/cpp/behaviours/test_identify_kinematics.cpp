@@ -1,10 +1,12 @@
 // IdentifyKinematics (Sec. 4.2.4) on a robot whose kinematics the test knows: a camera on a 2-joint neck and
 // a 7-joint arm, a tracker that sees the hand only inside the camera's field of view, with Kinect-like noise.
 // The identified axes and the model's predictions are checked against that truth; a joint that does not
-// turn as far as its readings say is measured again and then refused; a prismatic joint is recognised.
+// turn as far as its readings say is measured again and then refused; a prismatic joint is recognised; geared
+// joints with play are fitted on one side of it.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -102,7 +104,8 @@ struct World {
     }
 };
 
-// Joints that move linearly at their commanded speed, 30 frames a second.
+// Joints that move linearly at their commanded speed, 30 frames a second. With play, each link lags its
+// motor: it keeps its angle while it lies within play / 2 of the motor's (the play operator).
 class FakeRobot : public Robot {
 public:
     FakeRobot(const World &world, std::vector<double> start) : world_(world), angles_(std::move(start)), targets_(angles_) {
@@ -132,16 +135,29 @@ public:
         time += dt;
         for (std::size_t i = 0; i < angles_.size(); ++i) {
             const double step = speeds_[i] * dt, left = targets_[i] - angles_[i];
+            const double before = angles_[i];
             angles_[i] = std::fabs(left) <= step ? targets_[i] : angles_[i] + std::copysign(step, left);
+            if (!lag_.empty()) lag_[i] = std::clamp(lag_[i] - (angles_[i] - before), -0.5 * play_, 0.5 * play_);
         }
     }
-    const std::vector<double> &angles() const { return angles_; }
+    // The links' true angles.
+    std::vector<double> angles() const {
+        std::vector<double> links = angles_;
+        for (std::size_t i = 0; i < links.size() && i < lag_.size(); ++i) links[i] += lag_[i];
+        return links;
+    }
+    // Gives every joint play of this width, each link at its lower end as if its joint had last moved up.
+    void set_play(double play) {
+        play_ = play;
+        lag_.assign(angles_.size(), -0.5 * play);
+    }
     double time = 0.0;
     int commands = 0;
 
 private:
     const World &world_;
-    std::vector<double> angles_, targets_, speeds_;
+    std::vector<double> angles_, targets_, speeds_, lag_;
+    double play_ = 0.0;
 };
 
 // The tracker: the true pose with Kinect-like noise while the hand is in the field of view.
@@ -220,6 +236,37 @@ TEST(IdentifyKinematics, BuildsTheCameraSpaceModelOfNeckAndArm) {
         const Mat4 truth = world.seen(angles);
         EXPECT_LT((Vec3(predicted[3], predicted[7], predicted[11]) - truth.topRightCorner<3, 1>()).norm(), 5e-3);
     }
+}
+
+// The worst axis position error of the model against the world's axes at the links' start angles, metres.
+double worst_axis_position_error(const World &world, const KinematicModel &model, const std::vector<double> &links) {
+    double worst = 0.0;
+    for (const ModelJoint &j : model.joints) {
+        const auto [u, c] = world.seen_axis(links, static_cast<std::size_t>(j.joint.robot_joint));
+        worst = std::max(worst, line_distance(vec(j.joint.point), c, u));
+    }
+    return worst;
+}
+
+TEST(IdentifyKinematics, FitsGearedJointsOnOneSideOfTheirPlay) {
+    // Play of 0.03 rad: the links lag their encoders one way going up and the other way going down. Fitting
+    // every pose mixes both sides; fitting the upward moves past the play keeps the axes within 2 mm.
+    double worst[2] = {0.0, 0.0};
+    for (const int take_up : {0, 1}) {
+        World world;
+        FakeRobot robot(world, start_angles());
+        robot.set_play(0.03);
+        const std::vector<double> links = robot.angles();
+        FakeTracker tracker(world, robot, 1);
+        IdentifyKinematicsConfig config = world.config();
+        config.take_up = take_up ? 0.04 : 0.0;
+        std::unique_ptr<IdentifyKinematics> ik;
+        const Status s = run_identify_kinematics(robot, tracker, config, 30 * 60 * 20, ik);
+        ASSERT_TRUE(s) << s.message();
+        worst[take_up] = worst_axis_position_error(world, ik->model(), links);
+    }
+    EXPECT_LT(worst[1], 2e-3);
+    EXPECT_GT(worst[0], 2.0 * worst[1]) << "the play should be seen in a fit of every pose";
 }
 
 TEST(IdentifyKinematics, RemeasuresAJointThatDisagreesWithItsReadingsThenRefusesIt) {
