@@ -131,32 +131,29 @@ Status BuildJacobian::build(Robot &robot, Camera &camera, const HandLocation &ha
         if (!range.contains(positions[j] + direction * travel)) continue;  // the range is narrower than the moves
         amb_template_match match{};
         bool found = false;
-        if (config_.take_up_rad > 0) {  // the motor brought against the link in the move's direction
-            std::vector<double> engaged = positions;
-            engaged[j] += direction * config_.take_up_rad;
-            if (Status s = move(robot, engaged); !s) return s;
-            if (Status s = find_at_rest(camera, x, y, match, found); !s) return s;
-            if (!found)
-                return Status::error(Status::Code::not_found,
-                                     "build jacobian: the hand is lost after taking up the play of " + robot.joint_name(j));
-            x = match.x, y = match.y;
-            positions = engaged;
-        }
         std::vector<double> targets = positions;
-        targets[j] += step;
-        if (Status s = move(robot, targets); !s) return s;
-        if (Status s = find_at_rest(camera, x, y, match, found); !s) return s;
-        if (found) {
-            // Eq. 4.6: x' = x + J delta_theta, one joint at a time.
-            jacobian.columns[i] = (match.x - x) / step;
-            jacobian.columns[n + i] = (match.y - y) / step;
-            jacobian.measured[i] = true;
-            jacobian.directions[i] = direction;
-            x = match.x, y = match.y;
-            positions = targets;
-            continue;
+        if (config_.take_up_rad > 0) {  // the motor brought against the link in the move's direction
+            targets[j] += direction * config_.take_up_rad;
+            if (Status s = move(robot, targets); !s) return s;
+            if (Status s = find_at_rest(camera, x, y, match, found); !s) return s;
         }
-        // The hand was lost: undo the move and leave the column at zero.
+        if (found || config_.take_up_rad <= 0) {
+            const double reference_x = found ? match.x : x, reference_y = found ? match.y : y;
+            targets[j] += step;
+            if (Status s = move(robot, targets); !s) return s;
+            if (Status s = find_at_rest(camera, reference_x, reference_y, match, found); !s) return s;
+            if (found) {
+                // Eq. 4.6: x' = x + J delta_theta, one joint at a time.
+                jacobian.columns[i] = (match.x - reference_x) / step;
+                jacobian.columns[n + i] = (match.y - reference_y) / step;
+                jacobian.measured[i] = true;
+                jacobian.directions[i] = direction;
+                x = match.x, y = match.y;
+                positions = targets;
+                continue;
+            }
+        }
+        // The hand was lost: undo the moves and leave the column at zero.
         if (Status s = move(robot, positions); !s) return s;
         if (Status s = find_at_rest(camera, x, y, match, found); !s) return s;
         if (!found) return Status::error(Status::Code::not_found, "build jacobian: the hand is lost even after moving back");

@@ -41,7 +41,7 @@ struct ImageJacobianConfig {
     int still_frames = 6;                  // the hand is at rest when this many successive matches ...
     double still_px = 0.5;                 // ... lie within this of each other
     int max_settle_frames = 90;            // frames watched at most after a move: then the last match counts
-    double take_up_rad = 0.03;             // each joint's move before the measured one (above); 0: none
+    double take_up_rad = 0.0;              // each joint's move before the measured one (above); 0: none
 };
 
 struct ImageJacobian {

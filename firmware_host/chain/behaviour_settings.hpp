@@ -60,7 +60,7 @@ struct CentreSettings {
     int still_frames = 6;                // the hand is at rest after a move when this many successive matches ...
     double still_px = 0.5;               // ... lie within this of each other (image_jacobian.hpp)
     int max_settle_frames = 90;          // frames watched at most for that
-    double take_up_rad = 0.03;           // each joint arrives from its move's side, from this short of it; 0: straight
+    double take_up_rad = 0.0;            // more than the joints' play: taken up before each move (image_jacobian.hpp)
 };
 
 struct HandModelSettings {
