@@ -74,10 +74,7 @@ Status CentreHand::run(Robot &robot, Camera &camera, CentringResult &result, con
             step.joints.push_back(config_.jacobian.joints[i]);
             step.directions.push_back(pass.jacobian.directions[i]);
         }
-        for (std::size_t j = 0; j < step.targets.size(); ++j)
-            if (!config_.jacobian.limits[j].contains(step.targets[j]))
-                return Status::error(Status::Code::out_of_limits, "centre hand: the step would take " + robot.joint_name(j) +
-                                                                      " out of its limits");
+        // A target outside the limits is refused before anything moves.
         if (Status s = move_unidirectionally(robot, step, config_.jacobian.limits, config_.jacobian.max_speeds_rad_s, 20.0); !s)
             return s;
         // The arm rings after the step: the wave waits until the hand is still where the step aimed it.

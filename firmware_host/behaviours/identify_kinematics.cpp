@@ -122,14 +122,14 @@ bool IdentifyKinematics::observe(const HandObservation &hand, const std::vector<
     // Only converged alignments are measured with: those just before the tracker loses the hand are not.
     const bool fitted_side = config_.take_up <= 0.0 ||
                              (phase_ != Phase::down && reading - move_start_reading_ >= config_.take_up);
-    if (hand.converged && fitted_side) {
-        if (amb_axis_fit_add(fit_.handle, hand.T_cam_hand.data(), reading) != AMB_OK) {
-            fail(config_.joints[joint_].name + ": " + amb_axis_fit_last_error(fit_.handle));
-            return false;
-        }
-        ++fitted_poses_;
-    }
     if (hand.converged) {
+        if (fitted_side) {
+            if (amb_axis_fit_add(fit_.handle, hand.T_cam_hand.data(), reading) != AMB_OK) {
+                fail(config_.joints[joint_].name + ": " + amb_axis_fit_last_error(fit_.handle));
+                return false;
+            }
+            ++fitted_poses_;
+        }
         if (sweep_poses_ == 0 || reading < lowest_reading_) {
             lowest_reading_ = reading;
             lowest_pose_ = hand.T_cam_hand;
